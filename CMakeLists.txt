@@ -1,0 +1,98 @@
+cmake_minimum_required(VERSION 3.16)
+project(mixquad VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MIXQUAD_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MIXQUAD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(MIXQUAD_BUILD_EXAMPLES "Build the API example" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# CGAL 5.5 is header-only; keep its warnings out of ours.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(OpenMP)
+
+include(GNUInstallDirs)
+
+# The library. CGAL types stay inside src/geometry/: everything else sees the abstract
+# Geometry interface, so only the kernel translation units pay CGAL's compile time.
+add_library(mixquad
+  src/io/input_error.cpp
+  src/io/text_lines.cpp
+  src/io/poly_reader.cpp
+  src/io/mdl_reader.cpp
+  src/io/off_reader.cpp
+  src/io/read_input.cpp
+  src/io/atomic_file.cpp
+  src/io/vtk_writer.cpp
+  src/io/svg_writer.cpp
+  src/quality/quality.cpp
+  src/geometry/geometry.cpp
+  src/geometry/geometry_epick.cpp
+  src/geometry/geometry_epeck.cpp
+  src/geometry/geometry_fast.cpp
+  src/quadtree/quadtree.cpp
+  src/quadtree/subdivide.cpp
+  src/refine/refine.cpp
+  src/balance/balance.cpp
+  src/conform/transition_patterns.cpp
+  src/conform/conform.cpp
+  src/mesh/mesh_check.cpp
+  src/pipeline/pipeline.cpp
+)
+add_library(mixquad::mixquad ALIAS mixquad)
+target_include_directories(mixquad
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(mixquad PRIVATE CGAL::CGAL)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(mixquad PRIVATE OpenMP::OpenMP_CXX)
+endif()
+target_compile_options(mixquad PRIVATE -Wall -Wextra)
+set_target_properties(mixquad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(mixquad_cli src/cli/main.cpp src/cli/options_parser.cpp)
+set_target_properties(mixquad_cli PROPERTIES OUTPUT_NAME mixquad)
+target_include_directories(mixquad_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(mixquad_cli PRIVATE mixquad Boost::program_options)
+target_compile_options(mixquad_cli PRIVATE -Wall -Wextra)
+
+# Installation and find_package(mixquad) support.
+install(TARGETS mixquad EXPORT mixquadTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS mixquad_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/mixquad DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+include(CMakePackageConfigHelpers)
+install(EXPORT mixquadTargets NAMESPACE mixquad:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mixquad)
+configure_package_config_file(cmake/mixquadConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/mixquadConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mixquad)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mixquadConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mixquadConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/mixquadConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mixquad)
+
+if(MIXQUAD_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(MIXQUAD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MIXQUAD_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

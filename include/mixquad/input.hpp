@@ -1,0 +1,59 @@
+// Raw input polylines as read from a file, before any geometric validation.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mixquad {
+
+struct Point2 {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+// A bad input: the message is one line, "FILE:LINE: what is wrong" (or "FILE: ..." when the
+// problem is not on one line). The CLI prints what() and exits with status 2.
+class InputError : public std::runtime_error {
+ public:
+  InputError(const std::string& file, int line, const std::string& message);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }  // 0 when the problem is not on one line
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string message_;
+};
+
+struct InputSegment {
+  std::uint32_t a = 0;  // 0-based vertex indices
+  std::uint32_t b = 0;
+  int line = 0;         // line in the source file (1-based), 0 if unknown
+};
+
+// One closed loop: vertex indices in walking order, first vertex not repeated at the end.
+// The walking direction is the one found in the file (the first segment's direction); the
+// geometry layer orients loops.
+struct InputLoop {
+  std::vector<std::uint32_t> vertices;
+  int line = 0;  // line of the first segment of the loop
+};
+
+struct InputPolylines {
+  std::string file;               // path as given, used in every message
+  int index_base = 1;             // numbering used by the file, for messages (0 or 1)
+  std::vector<Point2> points;
+  std::vector<int> point_line;    // source line per point
+  std::vector<InputSegment> segments;
+  std::vector<Point2> holes;      // hole points (Triangle semantics); may be empty
+  std::vector<int> hole_line;
+  std::vector<InputLoop> loops;   // filled by assemble_loops()
+
+  // "vertex N" as the file numbers it.
+  std::string vertex_name(std::uint32_t i) const;
+};
+
+}  // namespace mixquad

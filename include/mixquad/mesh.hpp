@@ -1,0 +1,42 @@
+// The output mesh: plain data, flat arrays.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace mixquad {
+
+enum class CellType : std::uint8_t { Triangle = 3, Quad = 4, Polygon = 5 };
+
+struct Mesh {
+  std::vector<double> xy;                  // node i at xy[2i], xy[2i+1]
+  std::vector<std::uint32_t> cell_offset;  // cell c uses cell_node[cell_offset[c] .. cell_offset[c+1])
+  std::vector<std::uint32_t> cell_node;    // counter-clockwise node lists
+  std::vector<std::uint8_t> cell_level;    // quadtree level of the leaf the cell came from
+  std::vector<std::uint32_t> cell_leaf;    // index of that leaf in the final quadtree
+
+  Mesh() : cell_offset{0} {}
+  std::size_t num_nodes() const { return xy.size() / 2; }
+  std::size_t num_cells() const { return cell_offset.size() - 1; }
+  std::size_t cell_size(std::size_t c) const { return cell_offset[c + 1] - cell_offset[c]; }
+  const std::uint32_t* cell_begin(std::size_t c) const { return cell_node.data() + cell_offset[c]; }
+  CellType cell_type(std::size_t c) const {
+    const std::size_t n = cell_size(c);
+    return n == 3 ? CellType::Triangle : n == 4 ? CellType::Quad : CellType::Polygon;
+  }
+  std::uint32_t add_node(double x, double y) {
+    xy.push_back(x);
+    xy.push_back(y);
+    return static_cast<std::uint32_t>(num_nodes() - 1);
+  }
+  // Nodes are given counter-clockwise.
+  template <class It>
+  void add_cell(It first, It last, std::uint8_t level, std::uint32_t leaf) {
+    cell_node.insert(cell_node.end(), first, last);
+    cell_offset.push_back(static_cast<std::uint32_t>(cell_node.size()));
+    cell_level.push_back(level);
+    cell_leaf.push_back(leaf);
+  }
+};
+
+}  // namespace mixquad

@@ -1,0 +1,74 @@
+// mixquad's public API: read a domain, set options, mesh, write.
+//
+//   mixquad::Options options;
+//   options.surface_level = 6;
+//   mixquad::Domain domain = mixquad::Domain::from_file("a.poly", options);
+//   mixquad::MeshResult result = mixquad::generate_mesh(domain, options);
+//   mixquad::write_vtk(result.mesh, "a.vtk", /*with_quality=*/false);
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mixquad/input.hpp"
+#include "mixquad/io.hpp"
+#include "mixquad/mesh.hpp"
+#include "mixquad/mesh_check.hpp"
+#include "mixquad/options.hpp"
+#include "mixquad/quality.hpp"
+#include "mixquad/writers.hpp"
+
+namespace mixquad {
+
+class Geometry;
+
+// A validated input domain, immutable once built. Throws InputError for any bad input.
+class Domain {
+ public:
+  static Domain from_file(const std::string& path, const Options& options);
+  static Domain from_polylines(InputPolylines input, const Options& options);
+  Domain(Domain&&) noexcept;
+  Domain& operator=(Domain&&) noexcept;
+  ~Domain();
+
+  const InputPolylines& input() const;
+  const std::vector<std::string>& warnings() const;
+  std::size_t num_loops() const;
+  std::size_t num_vertices() const;  // boundary vertices
+  std::size_t num_features() const;
+  double area() const;
+  const Geometry& geometry() const;  // internal use
+
+ private:
+  struct Impl;
+  explicit Domain(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+struct StageTime {
+  std::string stage;
+  double seconds = 0.0;
+};
+
+struct MeshStats {
+  std::size_t leaves = 0;
+  int max_level = 0;
+  std::size_t quads = 0, triangles = 0, polygons = 0;
+  std::vector<StageTime> stages;  // in pipeline order
+  double total_seconds() const;
+};
+
+struct MeshResult {
+  Mesh mesh;
+  MeshStats stats;
+};
+
+// Refines, balances and closes the quadtree into a conforming mesh. Throws
+// std::invalid_argument for options out of range.
+MeshResult generate_mesh(const Domain& domain, const Options& options);
+
+const char* version();
+
+}  // namespace mixquad

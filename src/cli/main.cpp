@@ -1,0 +1,101 @@
+// mixquad's command line: parse, call the library, print. Exit status: 0 success, 2 bad input
+// or usage, 1 internal error.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "cli/options_parser.hpp"
+#include "mixquad/mixquad.hpp"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitInternal = 1;
+
+std::string directory_of(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+}
+
+void print_summary(const mixquad::cli::Request& request, const mixquad::Domain& domain,
+                   const mixquad::MeshResult& result, double read_seconds, const std::vector<std::string>& written) {
+  const mixquad::MeshStats& s = result.stats;
+  const std::size_t cells = result.mesh.num_cells();
+  std::printf("mixquad %s: %s\n", mixquad::version(), request.input.c_str());
+  std::printf("  domain    %zu loops, %zu vertices, %zu sharp features, area %.6g\n", domain.num_loops(),
+              domain.num_vertices(), domain.num_features(), domain.area());
+  std::printf("  quadtree  %zu leaves, deepest level %d\n", s.leaves, s.max_level);
+  std::printf("  mesh      %zu nodes, %zu elements: %zu quads (%.1f %%), %zu triangles", result.mesh.num_nodes(), cells,
+              s.quads, cells ? 100.0 * s.quads / cells : 0.0, s.triangles);
+  if (s.polygons) std::printf(", %zu polygons", s.polygons);
+  std::printf("\n  time      read+validate %.3f s", read_seconds);
+  for (const mixquad::StageTime& t : s.stages) std::printf(", %s %.3f s", t.stage.c_str(), t.seconds);
+  std::printf("\n");
+  for (const std::string& f : written) std::printf("  wrote     %s\n", f.c_str());
+}
+
+int run(const mixquad::cli::Request& request) {
+  if (access(directory_of(request.output_base).c_str(), W_OK) != 0) {
+    std::cerr << "mixquad: cannot write to '" << directory_of(request.output_base)
+              << "' (output folder missing or not writable)\n";
+    return kExitBadInput;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const mixquad::Domain domain = mixquad::Domain::from_file(request.input, request.options);
+  const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const std::string& w : domain.warnings()) std::cerr << w << "\n";
+
+  const mixquad::MeshResult result = mixquad::generate_mesh(domain, request.options);
+  if (request.check) {
+    const mixquad::MeshCheckReport report = mixquad::check_mesh(result.mesh);
+    if (!report.valid()) {
+      std::cerr << "mixquad: internal error: the mesh of " << request.input << " is invalid: " << report.problems()
+                << "\n";
+      return kExitInternal;
+    }
+  }
+  std::vector<std::string> written;
+  if (request.write_vtk) {
+    written.push_back(request.output_base + ".vtk");
+    mixquad::write_vtk(result.mesh, written.back(), request.quality);
+  }
+  if (request.write_svg) {
+    written.push_back(request.output_base + ".svg");
+    mixquad::write_svg(result.mesh, &domain.input(), written.back());
+  }
+  if (!request.quiet) print_summary(request, domain, result, read_seconds, written);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  mixquad::cli::Request request;
+  try {
+    request = mixquad::cli::parse_command_line(argc, argv);
+  } catch (const mixquad::cli::UsageError& e) {
+    std::cerr << "mixquad: " << e.message << " (see mixquad --help)\n";
+    return kExitBadInput;
+  }
+  if (request.show_help) { std::cout << request.help_text; return 0; }
+  if (request.show_version) { std::cout << "mixquad " << mixquad::version() << "\n"; return 0; }
+  try {
+    return run(request);
+  } catch (const mixquad::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "mixquad: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "mixquad: out of memory meshing " << request.input << "\n";
+    return kExitInternal;
+  } catch (const std::exception& e) {
+    std::cerr << "mixquad: " << e.what() << "\n";
+    return kExitInternal;
+  }
+}

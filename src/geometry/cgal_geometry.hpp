@@ -1,0 +1,390 @@
+// CgalGeometry<K>: the Geometry interface on a CGAL kernel. Included only by the per-kernel
+// translation units (geometry_fast.cpp, geometry_epick.cpp, geometry_epeck.cpp).
+//
+// CGAL 5.5 has AABB traits for 3D only, so the boundary segments are lifted to the plane z = 0
+// and stored as Segment_3 primitives; segment_tree.hpp hides that adaptation. Every decision
+// (segment/box overlap, segment/segment intersection, ray crossing) is then re-made with the
+// kernel's exact 2D predicates on the original coordinates: the 3D queries only cull.
+#pragma once
+
+#include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Polygon_with_holes_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <utility>
+
+#include "geometry/geometry.hpp"
+#include "geometry/segment_tree.hpp"
+
+namespace mixquad {
+
+template <class K>
+class CgalGeometry final : public Geometry {
+ public:
+  using Point_2 = typename K::Point_2;
+  using Segment_2 = typename K::Segment_2;
+
+  CgalGeometry(const InputPolylines& input, Kernel kind, const FeatureAngles& features);
+
+  Kernel kernel() const override { return kind_; }
+  void segments_in_open_box(const Box& box, std::vector<std::uint32_t>& out) const override;
+  void filter_segments_in_open_box(const Box& box, const std::uint32_t* first,
+                                   const std::uint32_t* last,
+                                   std::vector<std::uint32_t>& out) const override;
+  bool contains(const Point2& p) const override;
+
+ private:
+  struct LoopNesting {
+    std::vector<int> parent;  // innermost enclosing loop, -1 for none
+    std::vector<int> depth;   // number of enclosing loops
+  };
+
+  // Validation and set-up steps, in the order the constructor runs them.
+  void load_input_loops(const InputPolylines& input);
+  void check_intersections(const InputPolylines& input) const;
+  LoopNesting nest_loops() const;
+  std::vector<char> included_faces(const InputPolylines& input, const LoopNesting& nesting) const;
+  void build_boundary(const InputPolylines& input, const LoopNesting& nesting,
+                      const std::vector<char>& included, const FeatureAngles& features);
+
+  bool segment_meets_open_box(std::uint32_t s, const Box& box) const;
+  // Per loop, whether p lies inside it (crossing parity of a ray towards +x).
+  std::vector<std::pair<std::uint32_t, int>> loops_around(const Point_2& p) const;
+  bool on_boundary(const Point_2& p) const;
+  int segment_file_number(const InputPolylines& input, std::uint32_t s) const;
+  int segment_line(const InputPolylines& input, std::uint32_t s) const;
+
+  Kernel kind_;
+  // Working segment set: while validating, the input loops as walked; afterwards, the oriented
+  // boundary (segment s from pts_[s] to pts_[next_[s]]).
+  std::vector<Point_2> pts_;
+  std::vector<std::uint32_t> next_;
+  std::vector<std::uint32_t> loop_of_;
+  std::vector<std::uint32_t> loop_offset_;
+  std::vector<std::uint32_t> input_vertex_;
+  SegmentTree<K> tree_;
+  // Per boundary loop: nesting depth and whether the domain lies inside it.
+  std::vector<int> loop_depth_;
+  std::vector<char> loop_encloses_domain_;
+  std::vector<CGAL::Polygon_with_holes_2<K>> regions_;
+};
+
+// ---------------------------------------------------------------------------------------------
+
+template <class K>
+CgalGeometry<K>::CgalGeometry(const InputPolylines& input, Kernel kind,
+                              const FeatureAngles& features)
+    : kind_(kind) {
+  load_input_loops(input);
+  tree_.build(pts_, next_);
+  check_intersections(input);
+  const LoopNesting nesting = nest_loops();
+  const std::vector<char> included = included_faces(input, nesting);
+  build_boundary(input, nesting, included, features);
+  tree_.build(pts_, next_);
+}
+
+template <class K>
+void CgalGeometry<K>::load_input_loops(const InputPolylines& input) {
+  loop_offset_.assign(1, 0);
+  for (std::size_t k = 0; k < input.loops.size(); ++k) {
+    const auto& verts = input.loops[k].vertices;
+    const auto base = static_cast<std::uint32_t>(pts_.size());
+    for (std::size_t i = 0; i < verts.size(); ++i) {
+      const Point2& p = input.points[verts[i]];
+      pts_.emplace_back(p.x, p.y);
+      input_vertex_.push_back(verts[i]);
+      next_.push_back(i + 1 == verts.size() ? base : base + static_cast<std::uint32_t>(i) + 1);
+      loop_of_.push_back(static_cast<std::uint32_t>(k));
+    }
+    loop_offset_.push_back(static_cast<std::uint32_t>(pts_.size()));
+  }
+}
+
+template <class K>
+int CgalGeometry<K>::segment_file_number(const InputPolylines& input, std::uint32_t s) const {
+  // The input segment joining the two vertices, as the file numbers segments.
+  const std::uint32_t a = input_vertex_[s];
+  const std::uint32_t b = input_vertex_[next_[s]];
+  for (std::size_t i = 0; i < input.segments.size(); ++i) {
+    const InputSegment& seg = input.segments[i];
+    if ((seg.a == a && seg.b == b) || (seg.a == b && seg.b == a))
+      return static_cast<int>(i) + input.index_base;
+  }
+  return 0;
+}
+
+template <class K>
+int CgalGeometry<K>::segment_line(const InputPolylines& input, std::uint32_t s) const {
+  const int n = segment_file_number(input, s) - input.index_base;
+  return n >= 0 && n < static_cast<int>(input.segments.size()) ? input.segments[n].line : 0;
+}
+
+template <class K>
+void CgalGeometry<K>::check_intersections(const InputPolylines& input) const {
+  std::vector<std::uint32_t> candidates;
+  for (std::uint32_t s = 0; s < pts_.size(); ++s) {
+    const Point_2& a = pts_[s];
+    const Point_2& b = pts_[next_[s]];
+    candidates.clear();
+    tree_.overlapping(CGAL::Bbox_2(a.bbox() + b.bbox()), candidates);
+    for (std::uint32_t t : candidates) {
+      if (t <= s) continue;
+      const Point_2& c = pts_[t];
+      const Point_2& d = pts_[next_[t]];
+      bool bad;
+      if (next_[s] == t || next_[t] == s) {
+        // Neighbours share one end; they are wrong only if they fold back onto each other.
+        const Point_2& shared = next_[s] == t ? b : a;
+        const Point_2& p = next_[s] == t ? a : b;
+        const Point_2& q = next_[s] == t ? d : c;
+        bad = CGAL::orientation(p, shared, q) == CGAL::COLLINEAR &&
+              !CGAL::collinear_are_ordered_along_line(p, shared, q);
+      } else {
+        bad = CGAL::do_intersect(Segment_2(a, b), Segment_2(c, d));
+      }
+      if (!bad) continue;
+      std::ostringstream msg;
+      const std::uint32_t ls = loop_of_[s], lt = loop_of_[t];
+      if (ls == lt) {
+        msg << "the loop through " << input.vertex_name(input_vertex_[loop_offset_[ls]]) << " ("
+            << loop_offset_[ls + 1] - loop_offset_[ls] << " vertices) intersects itself: segments "
+            << segment_file_number(input, s) << " and " << segment_file_number(input, t) << " meet";
+      } else {
+        msg << "the loops through vertices " << input_vertex_[loop_offset_[ls]] + input.index_base
+            << " and " << input_vertex_[loop_offset_[lt]] + input.index_base
+            << " cross or touch: segments " << segment_file_number(input, s) << " and "
+            << segment_file_number(input, t) << " meet";
+      }
+      throw InputError(input.file, std::max(segment_line(input, s), segment_line(input, t)), msg.str());
+    }
+  }
+}
+
+template <class K>
+std::vector<std::pair<std::uint32_t, int>> CgalGeometry<K>::loops_around(const Point_2& p) const {
+  std::vector<std::uint32_t> candidates;
+  tree_.crossing_ray(p, candidates);
+  std::vector<std::pair<std::uint32_t, int>> parity;  // (loop, crossings)
+  for (std::uint32_t s : candidates) {
+    const Point_2& a = pts_[s];
+    const Point_2& b = pts_[next_[s]];
+    // Half-open rule: a segment counts when it has one end strictly above p's line and the
+    // other on or below it, and it passes to the right of p.
+    const bool a_above = CGAL::compare_y(a, p) == CGAL::LARGER;
+    const bool b_above = CGAL::compare_y(b, p) == CGAL::LARGER;
+    if (a_above == b_above) continue;
+    const CGAL::Orientation o = CGAL::orientation(a, b, p);
+    if ((b_above && o == CGAL::LEFT_TURN) || (a_above && o == CGAL::RIGHT_TURN))
+      parity.emplace_back(loop_of_[s], 1);
+  }
+  std::sort(parity.begin(), parity.end());
+  std::vector<std::pair<std::uint32_t, int>> inside;
+  for (std::size_t i = 0; i < parity.size();) {
+    std::size_t j = i;
+    while (j < parity.size() && parity[j].first == parity[i].first) ++j;
+    if ((j - i) % 2 == 1) inside.emplace_back(parity[i].first, 1);
+    i = j;
+  }
+  return inside;
+}
+
+template <class K>
+typename CgalGeometry<K>::LoopNesting CgalGeometry<K>::nest_loops() const {
+  const std::size_t n = loop_offset_.size() - 1;
+  LoopNesting nesting{std::vector<int>(n, -1), std::vector<int>(n, 0)};
+  std::vector<std::vector<std::uint32_t>> around(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    // Loops neither cross nor touch, so one vertex tells whether the loop is inside another.
+    for (const auto& [loop, unused] : loops_around(pts_[loop_offset_[k]])) {
+      (void)unused;
+      if (loop != k) around[k].push_back(loop);
+    }
+    nesting.depth[k] = static_cast<int>(around[k].size());
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::uint32_t l : around[k])
+      if (nesting.parent[k] < 0 || nesting.depth[l] > nesting.depth[nesting.parent[k]])
+        nesting.parent[k] = static_cast<int>(l);
+  return nesting;
+}
+
+template <class K>
+bool CgalGeometry<K>::on_boundary(const Point_2& p) const {
+  std::vector<std::uint32_t> candidates;
+  tree_.overlapping(p.bbox(), candidates);
+  for (std::uint32_t s : candidates)
+    if (Segment_2(pts_[s], pts_[next_[s]]).has_on(p)) return true;
+  return false;
+}
+
+template <class K>
+std::vector<char> CgalGeometry<K>::included_faces(const InputPolylines& input,
+                                                  const LoopNesting& nesting) const {
+  const std::size_t n = nesting.depth.size();
+  std::vector<char> included(n);
+  if (input.holes.empty()) {
+    for (std::size_t k = 0; k < n; ++k) included[k] = nesting.depth[k] % 2 == 0;
+    return included;
+  }
+  // Triangle's rule: a hole point removes the face it lies in, whatever the nesting.
+  std::fill(included.begin(), included.end(), 1);
+  for (std::size_t h = 0; h < input.holes.size(); ++h) {
+    const Point_2 p(input.holes[h].x, input.holes[h].y);
+    if (on_boundary(p))
+      throw InputError(input.file, input.hole_line[h],
+                       "hole point " + std::to_string(h + input.index_base) + " lies on the boundary");
+    int innermost = -1;
+    for (const auto& [loop, unused] : loops_around(p)) {
+      (void)unused;
+      if (innermost < 0 || nesting.depth[loop] > nesting.depth[innermost]) innermost = static_cast<int>(loop);
+    }
+    if (innermost >= 0) included[innermost] = 0;
+  }
+  return included;
+}
+
+template <class K>
+void CgalGeometry<K>::build_boundary(const InputPolylines& input, const LoopNesting& nesting,
+                                     const std::vector<char>& included,
+                                     const FeatureAngles& features) {
+  const std::size_t n = included.size();
+  Boundary b;
+  std::vector<Point_2> pts;
+  std::vector<std::uint32_t> loop_of;
+  std::vector<int> new_index(n, -1);
+  bool any_domain = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool inner = included[k];
+    const bool outer = nesting.parent[k] >= 0 && included[nesting.parent[k]];
+    const std::uint32_t first = loop_offset_[k], last = loop_offset_[k + 1];
+    const std::string where = "the loop through " + input.vertex_name(input_vertex_[first]);
+    if (inner == outer) {
+      if (inner)
+        throw InputError(input.file, input.loops[k].line,
+                         where + " has the domain on both sides (interior boundaries are not supported)");
+      warnings_.push_back(input.file + ":" + std::to_string(input.loops[k].line) + ": warning: " + where +
+                          " has no domain on either side; it is ignored");
+      continue;
+    }
+    any_domain = any_domain || inner;
+    // The domain must lie on the left: counter-clockwise around included faces.
+    const CGAL::Orientation o = CGAL::orientation_2(pts_.begin() + first, pts_.begin() + last, K());
+    const bool reverse = (o == CGAL::COUNTERCLOCKWISE) != inner;
+    if (reverse && inner && nesting.depth[k] == 0)
+      warnings_.push_back(input.file + ":" + std::to_string(input.loops[k].line) + ": warning: " + where +
+                          " is an outer boundary but runs clockwise; it was re-oriented");
+    const auto loop_id = static_cast<std::uint32_t>(b.num_loops());
+    new_index[k] = static_cast<int>(loop_id);
+    for (std::uint32_t i = 0; i < last - first; ++i) {
+      const std::uint32_t src = reverse ? last - 1 - i : first + i;
+      pts.push_back(pts_[src]);
+      b.input_vertex.push_back(input_vertex_[src]);
+      b.points.push_back(input.points[input_vertex_[src]]);
+      b.loop.push_back(loop_id);
+    }
+    b.loop_offset.push_back(static_cast<std::uint32_t>(b.points.size()));
+    loop_depth_.push_back(nesting.depth[k]);
+    loop_encloses_domain_.push_back(inner);
+  }
+  if (!any_domain) throw InputError(input.file, 0, "the domain is empty (every face is a hole)");
+
+  // Successors, features, extent and area of the oriented boundary.
+  const std::size_t m = b.points.size();
+  b.next.resize(m);
+  b.is_feature.assign(m, 0);
+  b.xmin = b.xmax = b.points[0].x;
+  b.ymin = b.ymax = b.points[0].y;
+  for (std::size_t l = 0; l < b.num_loops(); ++l) {
+    const std::uint32_t first = b.loop_offset[l], last = b.loop_offset[l + 1];
+    for (std::uint32_t i = first; i < last; ++i) {
+      const std::uint32_t prev = i == first ? last - 1 : i - 1;
+      const std::uint32_t nxt = i + 1 == last ? first : i + 1;
+      b.next[i] = nxt;
+      const Point2 &p = b.points[prev], &v = b.points[i], &q = b.points[nxt];
+      const double ux = v.x - p.x, uy = v.y - p.y, wx = q.x - v.x, wy = q.y - v.y;
+      const double turn = std::atan2(ux * wy - uy * wx, ux * wx + uy * wy) * 180.0 / M_PI;
+      const double angle = 180.0 - turn;  // interior angle on the domain side
+      b.is_feature[i] = angle < features.min_deg || angle > features.max_deg;
+      b.xmin = std::min(b.xmin, v.x);
+      b.xmax = std::max(b.xmax, v.x);
+      b.ymin = std::min(b.ymin, v.y);
+      b.ymax = std::max(b.ymax, v.y);
+      b.area += 0.5 * (v.x * q.y - q.x * v.y);
+    }
+  }
+
+  // One Polygon_with_holes_2 per face of the domain: an enclosing loop and the loops directly
+  // inside it.
+  for (std::size_t k = 0; k < n; ++k) {
+    if (new_index[k] < 0 || !included[k]) continue;
+    const std::uint32_t l = new_index[k];
+    CGAL::Polygon_2<K> outer(pts.begin() + b.loop_offset[l], pts.begin() + b.loop_offset[l + 1]);
+    CGAL::Polygon_with_holes_2<K> region(outer);
+    for (std::size_t c = 0; c < n; ++c) {
+      if (nesting.parent[c] != static_cast<int>(k) || new_index[c] < 0) continue;
+      const std::uint32_t h = new_index[c];
+      region.add_hole(CGAL::Polygon_2<K>(pts.begin() + b.loop_offset[h], pts.begin() + b.loop_offset[h + 1]));
+    }
+    regions_.push_back(std::move(region));
+  }
+
+  pts_ = std::move(pts);
+  next_ = b.next;
+  loop_of_ = b.loop;
+  loop_offset_ = b.loop_offset;
+  input_vertex_ = b.input_vertex;
+  boundary_ = std::move(b);
+}
+
+template <class K>
+bool CgalGeometry<K>::segment_meets_open_box(std::uint32_t s, const Box& box) const {
+  // Separating axes of a segment and an open box: the two coordinate axes and the segment's
+  // normal. All tests are comparisons and orientations, so exact with an exact kernel.
+  const Point_2& a = pts_[s];
+  const Point_2& b = pts_[next_[s]];
+  const Point_2 lo(box.xmin, box.ymin), hi(box.xmax, box.ymax);
+  const bool a_left = CGAL::compare_x(a, lo) != CGAL::LARGER, b_left = CGAL::compare_x(b, lo) != CGAL::LARGER;
+  if (a_left && b_left) return false;
+  if (CGAL::compare_x(a, hi) != CGAL::SMALLER && CGAL::compare_x(b, hi) != CGAL::SMALLER) return false;
+  if (CGAL::compare_y(a, lo) != CGAL::LARGER && CGAL::compare_y(b, lo) != CGAL::LARGER) return false;
+  if (CGAL::compare_y(a, hi) != CGAL::SMALLER && CGAL::compare_y(b, hi) != CGAL::SMALLER) return false;
+  const Point_2 corners[4] = {lo, Point_2(box.xmax, box.ymin), hi, Point_2(box.xmin, box.ymax)};
+  bool left = false, right = false;
+  for (const Point_2& c : corners) {
+    const CGAL::Orientation o = CGAL::orientation(a, b, c);
+    left = left || o == CGAL::LEFT_TURN;
+    right = right || o == CGAL::RIGHT_TURN;
+  }
+  return left && right;
+}
+
+template <class K>
+void CgalGeometry<K>::segments_in_open_box(const Box& box, std::vector<std::uint32_t>& out) const {
+  std::vector<std::uint32_t> candidates;
+  tree_.overlapping(CGAL::Bbox_2(box.xmin, box.ymin, box.xmax, box.ymax), candidates);
+  std::sort(candidates.begin(), candidates.end());
+  filter_segments_in_open_box(box, candidates.data(), candidates.data() + candidates.size(), out);
+}
+
+template <class K>
+void CgalGeometry<K>::filter_segments_in_open_box(const Box& box, const std::uint32_t* first,
+                                                  const std::uint32_t* last,
+                                                  std::vector<std::uint32_t>& out) const {
+  for (; first != last; ++first)
+    if (segment_meets_open_box(*first, box)) out.push_back(*first);
+}
+
+template <class K>
+bool CgalGeometry<K>::contains(const Point2& p) const {
+  int innermost = -1;
+  for (const auto& [loop, unused] : loops_around(Point_2(p.x, p.y))) {
+    (void)unused;
+    if (innermost < 0 || loop_depth_[loop] > loop_depth_[innermost]) innermost = static_cast<int>(loop);
+  }
+  return innermost >= 0 && loop_encloses_domain_[innermost];
+}
+
+}  // namespace mixquad

@@ -1,0 +1,67 @@
+// The geometry layer's interface: the validated domain and the exact queries the quadtree
+// pipeline asks of it. The implementation (CgalGeometry<K>) is a template on the CGAL kernel,
+// instantiated once per kernel in its own translation unit; nothing outside src/geometry/
+// names a CGAL type. A virtual interface (rather than templating the whole pipeline) keeps
+// the quadtree stages compiled once and lets a checking wrapper compare two kernels.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mixquad/input.hpp"
+#include "mixquad/options.hpp"
+#include "quadtree/quadtree.hpp"
+
+namespace mixquad {
+
+// The validated, oriented domain boundary: every loop has the domain on its left.
+struct Boundary {
+  std::vector<Point2> points;               // loop vertices, loop after loop
+  std::vector<std::uint32_t> loop_offset{0};  // loop k: points[loop_offset[k] .. loop_offset[k+1])
+  std::vector<std::uint32_t> next;          // per point: its successor in the loop
+  std::vector<std::uint32_t> loop;          // per point: its loop
+  std::vector<std::uint8_t> is_feature;     // per point: sharp vertex
+  std::vector<std::uint32_t> input_vertex;  // per point: index in the input file
+  double xmin = 0, ymin = 0, xmax = 0, ymax = 0;
+  double area = 0;                          // domain area
+
+  std::size_t num_loops() const { return loop_offset.size() - 1; }
+  // Segment s runs from points[s] to its loop successor; segments and points share indices.
+  std::size_t num_segments() const { return points.size(); }
+  std::uint32_t segment_end(std::uint32_t s) const { return next[s]; }
+};
+
+class Geometry {
+ public:
+  virtual ~Geometry() = default;
+  const Boundary& boundary() const { return boundary_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  virtual Kernel kernel() const = 0;
+
+  // Boundary segments that meet the open box, found with the AABB tree.
+  virtual void segments_in_open_box(const Box& box, std::vector<std::uint32_t>& out) const = 0;
+  // The candidates (sorted) that meet the open box, appended to out in the same order.
+  virtual void filter_segments_in_open_box(const Box& box, const std::uint32_t* first,
+                                           const std::uint32_t* last,
+                                           std::vector<std::uint32_t>& out) const = 0;
+  // Whether p lies in the domain; p must not lie on the boundary.
+  virtual bool contains(const Point2& p) const = 0;
+
+ protected:
+  Boundary boundary_;
+  std::vector<std::string> warnings_;
+};
+
+// Validates the input (self-intersection, crossing or touching loops, hole points, empty
+// domain; InputError on failure), orients the loops, detects features and builds the queries.
+std::unique_ptr<Geometry> make_geometry(const InputPolylines& input, Kernel kernel,
+                                        const FeatureAngles& features);
+
+// One per kernel translation unit.
+std::unique_ptr<Geometry> make_geometry_fast(const InputPolylines&, const FeatureAngles&);
+std::unique_ptr<Geometry> make_geometry_epick(const InputPolylines&, const FeatureAngles&);
+std::unique_ptr<Geometry> make_geometry_epeck(const InputPolylines&, const FeatureAngles&);
+
+}  // namespace mixquad

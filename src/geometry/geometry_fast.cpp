@@ -1,0 +1,15 @@
+// The Geometry implementation on Simple_cartesian<double>: fast, not robust.
+#include <CGAL/Simple_cartesian.h>
+
+#include "geometry/cgal_geometry.hpp"
+
+namespace mixquad {
+
+using FastKernel = CGAL::Simple_cartesian<double>;
+template class CgalGeometry<FastKernel>;
+
+std::unique_ptr<Geometry> make_geometry_fast(const InputPolylines& input, const FeatureAngles& features) {
+  return std::make_unique<CgalGeometry<FastKernel>>(input, Kernel::Fast, features);
+}
+
+}  // namespace mixquad

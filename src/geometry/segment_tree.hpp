@@ -1,0 +1,66 @@
+// An AABB tree over the boundary segments. CGAL 5.5 ships AABB traits for 3D only, so the
+// segments are lifted to the plane z = 0; this header is the one place that knows. Queries
+// return candidate segment indices (a superset of the exact answer); callers decide with 2D
+// predicates.
+#pragma once
+
+#include <CGAL/AABB_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+
+#include <cstdint>
+#include <iterator>
+#include <memory>
+#include <vector>
+
+namespace mixquad {
+
+template <class K>
+class SegmentTree {
+ public:
+  using Point_2 = typename K::Point_2;
+
+  // Segment s runs from pts[s] to pts[next[s]].
+  void build(const std::vector<Point_2>& pts, const std::vector<std::uint32_t>& next) {
+    segments_.clear();
+    segments_.reserve(pts.size());
+    for (std::size_t s = 0; s < pts.size(); ++s)
+      segments_.emplace_back(lift(pts[s]), lift(pts[next[s]]));
+    tree_ = std::make_unique<Tree>(segments_.begin(), segments_.end());
+    tree_->build();
+  }
+
+  // Segments whose closed bounding boxes meet the closed box b.
+  void overlapping(const CGAL::Bbox_2& b, std::vector<std::uint32_t>& out) const {
+    const typename K::Iso_cuboid_3 query(Point_3(b.xmin(), b.ymin(), -1), Point_3(b.xmax(), b.ymax(), 1));
+    collect(query, out);
+  }
+
+  // Segments that meet the closed ray from p towards +x.
+  void crossing_ray(const Point_2& p, std::vector<std::uint32_t>& out) const {
+    const typename K::Ray_3 query(lift(p), typename K::Vector_3(1, 0, 0));
+    collect(query, out);
+  }
+
+ private:
+  using Point_3 = typename K::Point_3;
+  using Segment_3 = typename K::Segment_3;
+  using Iterator = typename std::vector<Segment_3>::const_iterator;
+  using Primitive = CGAL::AABB_segment_primitive<K, Iterator>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+
+  static Point_3 lift(const Point_2& p) { return Point_3(p.x(), p.y(), 0); }
+
+  template <class Query>
+  void collect(const Query& query, std::vector<std::uint32_t>& out) const {
+    hits_.clear();
+    tree_->all_intersected_primitives(query, std::back_inserter(hits_));
+    for (Iterator it : hits_) out.push_back(static_cast<std::uint32_t>(it - segments_.begin()));
+  }
+
+  std::vector<Segment_3> segments_;
+  std::unique_ptr<Tree> tree_;
+  mutable std::vector<Iterator> hits_;  // scratch; queries are not concurrent
+};
+
+}  // namespace mixquad

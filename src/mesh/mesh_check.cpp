@@ -1,0 +1,140 @@
+#include "mixquad/mesh_check.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <sstream>
+#include <tuple>
+
+#include "mixquad/quality.hpp"
+
+namespace mixquad {
+
+namespace {
+
+struct DirectedEdge {
+  std::uint32_t lo, hi;  // node indices, lo < hi
+  bool forward;          // the cell walks lo -> hi
+  bool operator<(const DirectedEdge& o) const { return std::tie(lo, hi, forward) < std::tie(o.lo, o.hi, o.forward); }
+};
+
+std::vector<DirectedEdge> all_edges(const Mesh& mesh) {
+  std::vector<DirectedEdge> edges;
+  edges.reserve(mesh.cell_node.size());
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    const std::uint32_t* n = mesh.cell_begin(c);
+    const std::size_t k = mesh.cell_size(c);
+    for (std::size_t i = 0; i < k; ++i) {
+      const std::uint32_t a = n[i], b = n[(i + 1) % k];
+      edges.push_back(DirectedEdge{std::min(a, b), std::max(a, b), a < b});
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  return edges;
+}
+
+double cross(const double* o, const double* a, const double* b) {
+  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+
+bool has_reflex_corner(const Mesh& mesh, std::size_t c) {
+  const std::uint32_t* n = mesh.cell_begin(c);
+  const std::size_t k = mesh.cell_size(c);
+  for (std::size_t i = 0; i < k; ++i)
+    if (cross(&mesh.xy[2 * n[(i + k - 1) % k]], &mesh.xy[2 * n[i]], &mesh.xy[2 * n[(i + 1) % k]]) <= 0) return true;
+  return false;
+}
+
+// Nodes strictly inside boundary edges, found with a uniform grid over the nodes.
+std::size_t count_hanging_nodes(const Mesh& mesh, const std::vector<std::array<std::uint32_t, 2>>& edges) {
+  const std::size_t n = mesh.num_nodes();
+  if (n == 0 || edges.empty()) return 0;
+  double xmin = mesh.xy[0], xmax = xmin, ymin = mesh.xy[1], ymax = ymin;
+  for (std::size_t i = 0; i < n; ++i) {
+    xmin = std::min(xmin, mesh.xy[2 * i]);
+    xmax = std::max(xmax, mesh.xy[2 * i]);
+    ymin = std::min(ymin, mesh.xy[2 * i + 1]);
+    ymax = std::max(ymax, mesh.xy[2 * i + 1]);
+  }
+  const int g = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(n))));
+  const double cw = std::max(xmax - xmin, 1e-300) / g, ch = std::max(ymax - ymin, 1e-300) / g;
+  auto cell_x = [&](double x) { return std::clamp(static_cast<int>((x - xmin) / cw), 0, g - 1); };
+  auto cell_y = [&](double y) { return std::clamp(static_cast<int>((y - ymin) / ch), 0, g - 1); };
+  std::vector<std::uint32_t> start(static_cast<std::size_t>(g) * g + 1, 0), order(n);
+  for (std::size_t i = 0; i < n; ++i) ++start[cell_y(mesh.xy[2 * i + 1]) * g + cell_x(mesh.xy[2 * i]) + 1];
+  for (std::size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order[fill[cell_y(mesh.xy[2 * i + 1]) * g + cell_x(mesh.xy[2 * i])]++] = static_cast<std::uint32_t>(i);
+
+  std::size_t hanging = 0;
+  for (const auto& e : edges) {
+    const double* a = &mesh.xy[2 * e[0]];
+    const double* b = &mesh.xy[2 * e[1]];
+    const double len2 = (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]);
+    for (int cy = cell_y(std::min(a[1], b[1])); cy <= cell_y(std::max(a[1], b[1])); ++cy)
+      for (int cx = cell_x(std::min(a[0], b[0])); cx <= cell_x(std::max(a[0], b[0])); ++cx)
+        for (std::uint32_t k = start[cy * g + cx]; k < start[cy * g + cx + 1]; ++k) {
+          const std::uint32_t v = order[k];
+          if (v == e[0] || v == e[1]) continue;
+          const double* p = &mesh.xy[2 * v];
+          const double t = ((p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1])) / len2;
+          if (t <= 0 || t >= 1) continue;
+          if (std::abs(cross(a, b, p)) <= 1e-12 * len2) ++hanging;
+        }
+  }
+  return hanging;
+}
+
+}  // namespace
+
+std::string MeshCheckReport::problems() const {
+  std::ostringstream s;
+  const char* sep = "";
+  auto item = [&](const char* name, std::size_t v) {
+    if (v) { s << sep << name << "=" << v; sep = " "; }
+  };
+  item("inverted", inverted);
+  item("bad_edges", bad_edges);
+  item("hanging_nodes", hanging_nodes);
+  item("duplicate_nodes", duplicate_nodes);
+  item("unused_nodes", unused_nodes);
+  return s.str();
+}
+
+MeshCheckReport check_mesh(const Mesh& mesh) {
+  MeshCheckReport r;
+  std::vector<char> used(mesh.num_nodes(), 0);
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    const std::uint32_t* n = mesh.cell_begin(c);
+    const std::size_t k = mesh.cell_size(c);
+    std::vector<std::uint32_t> sorted(n, n + k);
+    std::sort(sorted.begin(), sorted.end());
+    const bool repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+    if (repeated || cell_signed_area(mesh, c) <= 0) ++r.inverted;
+    else if (k > 3 && has_reflex_corner(mesh, c)) ++r.nonconvex;
+    for (std::size_t i = 0; i < k; ++i) used[n[i]] = 1;
+  }
+  r.unused_nodes = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
+
+  std::vector<std::array<std::uint32_t, 2>> boundary;
+  const std::vector<DirectedEdge> edges = all_edges(mesh);
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
+    const std::size_t uses = j - i;
+    if (uses > 2 || (uses == 2 && edges[i].forward == edges[i + 1].forward)) ++r.bad_edges;
+    if (uses == 1) boundary.push_back({edges[i].lo, edges[i].hi});
+    i = j;
+  }
+  r.boundary_edges = boundary.size();
+  r.hanging_nodes = count_hanging_nodes(mesh, boundary);
+
+  std::vector<std::pair<double, double>> pos(mesh.num_nodes());
+  for (std::size_t i = 0; i < pos.size(); ++i) pos[i] = {mesh.xy[2 * i], mesh.xy[2 * i + 1]};
+  std::sort(pos.begin(), pos.end());
+  for (std::size_t i = 1; i < pos.size(); ++i) r.duplicate_nodes += pos[i] == pos[i - 1];
+  return r;
+}
+
+}  // namespace mixquad

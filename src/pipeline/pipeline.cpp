@@ -1,0 +1,119 @@
+// The meshing pipeline: each stage is a function of the previous stage's data.
+//
+//   Domain -> root grid -> refine -> balance -> conform -> Mesh
+//
+// Boundary fitting (feature capture, projection, surface patterns) and smoothing take the
+// conforming mesh next; until they exist the mesh boundary is the quadrants' staircase.
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+#include "balance/balance.hpp"
+#include "conform/conform.hpp"
+#include "geometry/geometry.hpp"
+#include "mixquad/mixquad.hpp"
+#include "quadtree/subdivide.hpp"
+#include "refine/refine.hpp"
+
+namespace mixquad {
+
+struct Domain::Impl {
+  InputPolylines input;
+  std::unique_ptr<Geometry> geometry;
+};
+
+Domain::Domain(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Domain::Domain(Domain&&) noexcept = default;
+Domain& Domain::operator=(Domain&&) noexcept = default;
+Domain::~Domain() = default;
+
+Domain Domain::from_file(const std::string& path, const Options& options) {
+  return from_polylines(read_input(path), options);
+}
+
+Domain Domain::from_polylines(InputPolylines input, const Options& options) {
+  if (input.loops.empty()) assemble_loops(input);
+  auto impl = std::make_unique<Impl>();
+  impl->geometry = make_geometry(input, options.kernel, options.features);
+  impl->input = std::move(input);
+  return Domain(std::move(impl));
+}
+
+const InputPolylines& Domain::input() const { return impl_->input; }
+const std::vector<std::string>& Domain::warnings() const { return impl_->geometry->warnings(); }
+std::size_t Domain::num_loops() const { return impl_->geometry->boundary().num_loops(); }
+std::size_t Domain::num_vertices() const { return impl_->geometry->boundary().points.size(); }
+double Domain::area() const { return impl_->geometry->boundary().area; }
+const Geometry& Domain::geometry() const { return *impl_->geometry; }
+
+std::size_t Domain::num_features() const {
+  std::size_t n = 0;
+  for (std::uint8_t f : impl_->geometry->boundary().is_feature) n += f;
+  return n;
+}
+
+double MeshStats::total_seconds() const {
+  double t = 0;
+  for (const StageTime& s : stages) t += s.seconds;
+  return t;
+}
+
+const char* version() { return "0.1.0"; }
+
+namespace {
+
+class StageClock {
+ public:
+  explicit StageClock(std::vector<StageTime>& out) : out_(out), start_(std::chrono::steady_clock::now()) {}
+  void lap(const char* stage) {
+    const auto now = std::chrono::steady_clock::now();
+    out_.push_back(StageTime{stage, std::chrono::duration<double>(now - start_).count()});
+    start_ = now;
+  }
+
+ private:
+  std::vector<StageTime>& out_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+void check_level(const char* flag, int level) {
+  if (level < 0 || level > kMaxRequestedLevel)
+    throw std::invalid_argument(std::string(flag) + " level " + std::to_string(level) + " is outside 0.." +
+                                std::to_string(kMaxRequestedLevel));
+}
+
+void count_cells(const Mesh& mesh, MeshStats& stats) {
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    switch (mesh.cell_type(c)) {
+      case CellType::Triangle: ++stats.triangles; break;
+      case CellType::Quad: ++stats.quads; break;
+      case CellType::Polygon: ++stats.polygons; break;
+    }
+  }
+}
+
+}  // namespace
+
+MeshResult generate_mesh(const Domain& domain, const Options& options) {
+  check_level("-a", options.all_level);
+  check_level("-s", options.surface_level);
+  const Geometry& geometry = domain.geometry();
+  MeshResult result;
+  StageClock clock(result.stats.stages);
+
+  Quadtree tree = make_root_grid(geometry);
+  clock.lap("root grid");
+  refine(tree, geometry, RefinementRules{options.all_level, options.surface_level});
+  clock.lap("refine");
+  balance(tree, geometry);
+  clock.lap("balance");
+  result.mesh = conform(tree, options.transitions);
+  clock.lap("conform");
+
+  result.stats.leaves = tree.size();
+  result.stats.max_level = tree.max_level();
+  count_cells(result.mesh, result.stats);
+  return result;
+}
+
+}  // namespace mixquad

@@ -1,0 +1,86 @@
+#include "quadtree/quadtree.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mixquad {
+
+namespace {
+std::uint64_t spread_bits(std::uint32_t v) {
+  std::uint64_t x = v;
+  x = (x | (x << 16)) & 0x0000FFFF0000FFFFull;
+  x = (x | (x << 8)) & 0x00FF00FF00FF00FFull;
+  x = (x | (x << 4)) & 0x0F0F0F0F0F0F0F0Full;
+  x = (x | (x << 2)) & 0x3333333333333333ull;
+  x = (x | (x << 1)) & 0x5555555555555555ull;
+  return x;
+}
+}  // namespace
+
+std::uint64_t morton_key(std::uint32_t x, std::uint32_t y) {
+  return spread_bits(x) | (spread_bits(y) << 1);
+}
+
+double Lattice::unit() const { return std::ldexp(root_size, -kMaxDepth); }
+
+Box Lattice::box(const Quadrant& q) const {
+  const std::uint32_t s = q.side();
+  return Box{to_x(q.x), to_y(q.y), to_x(q.x + s), to_y(q.y + s)};
+}
+
+Point2 Lattice::center(const Quadrant& q) const {
+  const std::uint32_t h = q.side() >> 1;
+  return Point2{to_x(q.x + h), to_y(q.y + h)};
+}
+
+Lattice Lattice::covering(double xmin, double ymin, double xmax, double ymax) {
+  const double w = xmax - xmin;
+  const double h = ymax - ymin;
+  double side = std::max(std::min(w, h), std::max(w, h) / kMaxRootsPerAxis);
+  if (!(side > 0.0)) side = std::max(w, h);
+  int exponent = 0;
+  std::frexp(side, &exponent);  // side in [2^(e-1), 2^e)
+  Lattice l;
+  l.root_size = std::ldexp(1.0, exponent);
+  if (l.root_size * 0.5 >= side) l.root_size *= 0.5;  // side was a power of two
+  l.roots_x = std::max(1, static_cast<int>(std::ceil(w / l.root_size)));
+  l.roots_y = std::max(1, static_cast<int>(std::ceil(h / l.root_size)));
+  // Centre the grid, then snap the origin down to a multiple of the lattice unit so every
+  // lattice point is origin + integer * unit with few rounding steps. The snap can move the
+  // grid by up to one unit, so keep a unit of margin on the far side.
+  const double u = l.unit();
+  const double cx = 0.5 * (xmin + xmax) - 0.5 * l.roots_x * l.root_size;
+  const double cy = 0.5 * (ymin + ymax) - 0.5 * l.roots_y * l.root_size;
+  l.origin_x = std::floor(cx / u) * u;
+  l.origin_y = std::floor(cy / u) * u;
+  if (l.origin_x + l.roots_x * l.root_size < xmax) ++l.roots_x;
+  if (l.origin_y + l.roots_y * l.root_size < ymax) ++l.roots_y;
+  return l;
+}
+
+std::int64_t Quadtree::find_leaf(std::int64_t px, std::int64_t py) const {
+  if (px < 0 || py < 0 || px > 0xFFFFFFFFll || py > 0xFFFFFFFFll) return -1;
+  const auto ux = static_cast<std::uint32_t>(px);
+  const auto uy = static_cast<std::uint32_t>(py);
+  const std::uint64_t key = morton_key(ux, uy);
+  // The leaf containing p is the last leaf whose corner key is <= key(p).
+  auto it = std::upper_bound(leaves.begin(), leaves.end(), key,
+                             [](std::uint64_t k, const Quadrant& q) { return k < morton_key(q.x, q.y); });
+  if (it == leaves.begin()) return -1;
+  --it;
+  return it->contains(ux, uy) ? it - leaves.begin() : -1;
+}
+
+int Quadtree::max_level() const {
+  int m = 0;
+  for (const Quadrant& q : leaves) m = std::max(m, int{q.level});
+  return m;
+}
+
+void Quadtree::push(const Quadrant& q, const std::uint32_t* segs_begin, const std::uint32_t* segs_end) {
+  leaves.push_back(q);
+  seg_id.insert(seg_id.end(), segs_begin, segs_end);
+  seg_offset.push_back(static_cast<std::uint32_t>(seg_id.size()));
+}
+
+}  // namespace mixquad

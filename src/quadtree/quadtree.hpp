@@ -1,0 +1,84 @@
+// The linear quadtree: leaves on an integer lattice, kept in Morton order.
+//
+// Lattice: the root squares form a grid of roots_x x roots_y squares of side root_size; a
+// lattice unit is root_size / 2^kMaxDepth. A quadrant of level l has side 2^(kMaxDepth-l)
+// units and its lower-left corner at a multiple of that side. Node identity is exact: two
+// corners are the same node iff their lattice coordinates are equal.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "mixquad/input.hpp"
+
+namespace mixquad {
+
+// Deepest level a quadrant can have, below the root squares.
+constexpr int kMaxDepth = 23;
+// At most this many root squares along an axis (keeps lattice coordinates below 2^31).
+constexpr int kMaxRootsPerAxis = 256;
+
+enum class Location : std::uint8_t { Outside = 0, Inside = 1, Crossing = 2 };
+
+struct Quadrant {
+  std::uint32_t x = 0;  // lower-left corner, lattice units
+  std::uint32_t y = 0;
+  std::uint8_t level = 0;
+  Location location = Location::Inside;
+
+  std::uint32_t side() const { return std::uint32_t{1} << (kMaxDepth - level); }
+  // Children in Morton order: lower-left, lower-right, upper-left, upper-right.
+  Quadrant child(int k) const {
+    const std::uint32_t h = side() >> 1;
+    return Quadrant{x + ((k & 1) ? h : 0), y + ((k & 2) ? h : 0),
+                    static_cast<std::uint8_t>(level + 1), location};
+  }
+  bool contains(std::uint32_t px, std::uint32_t py) const {
+    return px - x < side() && py - y < side();  // unsigned wrap makes px < x fail too
+  }
+};
+
+// Interleaves the bits of x (even positions) and y (odd positions).
+std::uint64_t morton_key(std::uint32_t x, std::uint32_t y);
+
+struct Box {
+  double xmin, ymin, xmax, ymax;
+};
+
+// Maps lattice coordinates to the plane.
+struct Lattice {
+  double origin_x = 0.0;
+  double origin_y = 0.0;
+  double root_size = 1.0;
+  int roots_x = 1;
+  int roots_y = 1;
+
+  double unit() const;
+  double to_x(std::uint32_t lx) const { return origin_x + lx * unit(); }
+  double to_y(std::uint32_t ly) const { return origin_y + ly * unit(); }
+  Box box(const Quadrant& q) const;
+  Point2 center(const Quadrant& q) const;
+  // Root squares covering the box [xmin,xmax]x[ymin,ymax]: the side is the shorter extent
+  // rounded up to a power of two (so every lattice point is exact in double), as few roots as
+  // that takes along the longer extent, the grid centred on the box.
+  static Lattice covering(double xmin, double ymin, double xmax, double ymax);
+};
+
+// Leaves in Morton order; for Crossing leaves the boundary segments that cross the open
+// quadrant are kept (CSR), so children only test their parent's segments.
+struct Quadtree {
+  Lattice lattice;
+  std::vector<Quadrant> leaves;
+  std::vector<std::uint32_t> seg_offset{0};  // leaf i: seg_id[seg_offset[i] .. seg_offset[i+1])
+  std::vector<std::uint32_t> seg_id;
+
+  std::size_t size() const { return leaves.size(); }
+  // Index of the leaf containing lattice point (px, py), or -1 when no leaf does (outside the
+  // root grid or in a removed quadrant).
+  std::int64_t find_leaf(std::int64_t px, std::int64_t py) const;
+  int max_level() const;
+  // Appends a leaf with its segment list.
+  void push(const Quadrant& q, const std::uint32_t* segs_begin, const std::uint32_t* segs_end);
+};
+
+}  // namespace mixquad

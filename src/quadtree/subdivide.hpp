@@ -1,0 +1,32 @@
+// Splitting a leaf: its children are classified against the parent's crossing segments only
+// (exact box/segment predicates); children that cross nothing are inside or outside as a
+// whole, decided by one point query at their centre.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "geometry/geometry.hpp"
+#include "quadtree/quadtree.hpp"
+
+namespace mixquad {
+
+struct ClassifiedChild {
+  Quadrant quadrant;
+  std::uint32_t seg_begin;  // into ChildBuffer::segs
+  std::uint32_t seg_end;
+};
+
+struct ChildBuffer {
+  ClassifiedChild child[4];
+  int count = 0;  // children kept (not outside), in Morton order
+  std::vector<std::uint32_t> segs;
+};
+
+// Classifies the four children of leaf `leaf` of `tree`; outside children are dropped.
+void classify_children(const Quadtree& tree, std::size_t leaf, const Geometry& geometry, ChildBuffer& out);
+
+// Classifies the root squares of a new tree over the domain's bounding box.
+Quadtree make_root_grid(const Geometry& geometry);
+
+}  // namespace mixquad

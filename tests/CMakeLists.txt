@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(mixquad_tests
+  io/test_readers.cpp
+  io/test_writers.cpp
+  quality/test_quality.cpp
+  quadtree/test_quadtree.cpp
+  conform/test_transition_patterns.cpp
+  balance/test_balance.cpp
+  geometry/test_geometry.cpp
+  pipeline/test_pipeline.cpp
+)
+target_include_directories(mixquad_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(mixquad_tests PRIVATE mixquad GTest::gtest GTest::gtest_main)
+target_compile_definitions(mixquad_tests PRIVATE MIXQUAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(mixquad_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The command line against every bad input (exit 2, one line naming the file, no output) and
+# every corpus file (exit 0, a conforming mesh judged by the independent checker where python
+# with numpy is present).
+find_program(SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME cli_end_to_end
+  COMMAND ${CMAKE_COMMAND} -E env MIXQUAD_BIN=$<TARGET_FILE:mixquad_cli>
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 1200)

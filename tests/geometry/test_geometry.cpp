@@ -1,0 +1,115 @@
+// Domain validation, orientation, nesting and the exact queries, on every kernel.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "../test_support.hpp"
+#include "geometry/geometry.hpp"
+
+namespace mixquad {
+namespace {
+
+using test::make_input;
+using test::square;
+
+class GeometryOnKernel : public ::testing::TestWithParam<Kernel> {
+ protected:
+  std::unique_ptr<Geometry> build(const InputPolylines& in) { return make_geometry(in, GetParam(), FeatureAngles{}); }
+  std::string error_of(const InputPolylines& in) {
+    try {
+      build(in);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+};
+
+TEST_P(GeometryOnKernel, SquareWithHole) {
+  auto g = build(make_input({square(0, 0, 3), square(1, 1, 1, true)}));
+  EXPECT_EQ(g->boundary().num_loops(), 2u);
+  EXPECT_DOUBLE_EQ(g->boundary().area, 8.0);
+  EXPECT_TRUE(g->contains({0.5, 0.5}));
+  EXPECT_FALSE(g->contains({1.5, 1.5}));
+  EXPECT_FALSE(g->contains({3.5, 1.5}));
+  EXPECT_EQ(std::count(g->boundary().is_feature.begin(), g->boundary().is_feature.end(), 1), 8);
+  EXPECT_TRUE(g->warnings().empty());
+}
+
+TEST_P(GeometryOnKernel, ClockwiseOuterLoopIsReorientedWithAWarning) {
+  auto g = build(make_input({square(0, 0, 2, true)}));
+  EXPECT_DOUBLE_EQ(g->boundary().area, 4.0);
+  ASSERT_EQ(g->warnings().size(), 1u);
+  EXPECT_NE(g->warnings()[0].find("re-oriented"), std::string::npos);
+}
+
+TEST_P(GeometryOnKernel, IslandInsideAHoleIsPartOfTheDomain) {
+  auto g = build(make_input({square(0, 0, 10), square(2, 2, 6, true), square(4, 4, 2)}));
+  EXPECT_TRUE(g->contains({1, 1}));
+  EXPECT_FALSE(g->contains({3, 3}));
+  EXPECT_TRUE(g->contains({5, 5}));
+  EXPECT_DOUBLE_EQ(g->boundary().area, 100 - 36 + 4);
+}
+
+TEST_P(GeometryOnKernel, HolePointsFollowTrianglesRule) {
+  // The inner square has no hole point: with hole points given it stays part of the domain,
+  // so its loop has the domain on both sides, which mixquad refuses.
+  const auto in = make_input({square(0, 0, 10), square(2, 2, 2), square(6, 6, 2)}, {{7, 7}});
+  EXPECT_NE(error_of(in).find("domain on both sides"), std::string::npos);
+  // A hole point in each inner loop carves both.
+  auto g = build(make_input({square(0, 0, 10), square(2, 2, 2), square(6, 6, 2)}, {{3, 3}, {7, 7}}));
+  EXPECT_FALSE(g->contains({3, 3}));
+  EXPECT_DOUBLE_EQ(g->boundary().area, 92.0);
+}
+
+TEST_P(GeometryOnKernel, RejectsBadDomains) {
+  // Bow-tie.
+  EXPECT_NE(error_of(make_input({{{0, 0}, {10, 10}, {10, 0}, {0, 10}}})).find("intersects itself"), std::string::npos);
+  // Hole touching the outer boundary.
+  EXPECT_NE(error_of(make_input({square(0, 0, 10), {{5, 0}, {6, 2}, {4, 2}}})).find("cross or touch"),
+            std::string::npos);
+  // Overlapping holes.
+  EXPECT_NE(error_of(make_input({square(0, 0, 10), square(2, 2, 3, true), square(4, 4, 3, true)})).find("cross or touch"),
+            std::string::npos);
+  // Everything is a hole.
+  EXPECT_NE(error_of(make_input({square(0, 0, 1)}, {{0.5, 0.5}})).find("domain is empty"), std::string::npos);
+  // Hole point on the boundary.
+  EXPECT_NE(error_of(make_input({square(0, 0, 1)}, {{0.5, 0.0}})).find("on the boundary"), std::string::npos);
+  // A spike folding back onto itself: collinear neighbours going back.
+  EXPECT_NE(error_of(make_input({{{0, 0}, {4, 0}, {4, 4}, {2, 4}, {2, 6}, {2, 5}, {0, 4}}})).find("intersects itself"),
+            std::string::npos);
+}
+
+TEST_P(GeometryOnKernel, ErrorsNameTheFileAndLine) {
+  const std::string e = error_of(make_input({{{0, 0}, {10, 10}, {10, 0}, {0, 10}}}));
+  EXPECT_EQ(e.rfind("test.poly:", 0), 0u) << e;
+}
+
+TEST_P(GeometryOnKernel, BoundaryOnABoxEdgeDoesNotCrossTheOpenBox) {
+  auto g = build(make_input({square(0, 0, 2)}));
+  std::vector<std::uint32_t> segs;
+  g->segments_in_open_box(Box{0, 0, 1, 1}, segs);
+  EXPECT_TRUE(segs.empty());
+  g->segments_in_open_box(Box{-0.5, -0.5, 0.5, 0.5}, segs);
+  EXPECT_EQ(segs.size(), 2u);
+  segs.clear();
+  // Touching the box only at its corner.
+  g->segments_in_open_box(Box{2, 2, 3, 3}, segs);
+  EXPECT_TRUE(segs.empty());
+}
+
+TEST_P(GeometryOnKernel, FeaturesUseTheAngleRange) {
+  // A square with a vertex 1 degree off straight in the middle of its bottom edge.
+  const double dy = std::tan(1.0 * M_PI / 180.0);
+  auto in = make_input({{{0, 0}, {1, -dy}, {2, 0}, {2, 2}, {0, 2}}});
+  auto g = make_geometry(in, GetParam(), FeatureAngles{175, 185});
+  const auto& f = g->boundary().is_feature;
+  EXPECT_EQ(std::count(f.begin(), f.end(), 1), 4);
+  auto strict = make_geometry(in, GetParam(), FeatureAngles{179.5, 180.5});
+  EXPECT_EQ(std::count(strict->boundary().is_feature.begin(), strict->boundary().is_feature.end(), 1), 5);
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, GeometryOnKernel, ::testing::Values(Kernel::Epick, Kernel::Epeck, Kernel::Fast));
+
+}  // namespace
+}  // namespace mixquad

@@ -1,0 +1,100 @@
+// End to end over the bundled data/ and the shared corpus: every mesh is oriented, conforming,
+// balanced, without duplicate nodes, and covers exactly its leaves.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "../test_support.hpp"
+#include "balance/balance.hpp"
+#include "conform/conform.hpp"
+#include "geometry/geometry.hpp"
+#include "mixquad/mixquad.hpp"
+#include "quadtree/subdivide.hpp"
+#include "refine/refine.hpp"
+
+namespace mixquad {
+namespace {
+
+std::vector<std::string> all_inputs() {
+  std::vector<std::string> files = test::files_in(test::source_dir() + "/data", ".poly");
+  const std::string shared = test::shared_dir();
+  if (!shared.empty())
+    for (const std::string& f : test::files_in(shared + "/data/corpus", ".poly")) files.push_back(f);
+  return files;
+}
+
+double mesh_area(const Mesh& m) {
+  double a = 0;
+  for (std::size_t c = 0; c < m.num_cells(); ++c) a += cell_signed_area(m, c);
+  return a;
+}
+
+void expect_conforming_and_balanced(const std::string& file, int all, int surface, TransitionStyle style) {
+  SCOPED_TRACE(file + " -a " + std::to_string(all) + " -s " + std::to_string(surface));
+  Options options;
+  const Domain domain = Domain::from_file(file, options);
+  const Geometry& g = domain.geometry();
+  Quadtree t = make_root_grid(g);
+  refine(t, g, RefinementRules{all, surface});
+  balance(t, g);
+  ASSERT_TRUE(is_balanced(t));
+  for (const Quadrant& q : t.leaves) {
+    if (q.location == Location::Crossing) EXPECT_GE(q.level, std::max(all, surface));
+    else EXPECT_GE(q.level, all);
+    EXPECT_NE(q.location, Location::Outside);
+  }
+  const Mesh mesh = conform(t, style);
+  const MeshCheckReport r = check_mesh(mesh);
+  EXPECT_TRUE(r.valid()) << r.problems();
+  EXPECT_EQ(r.nonconvex, 0u);
+  double leaf_area = 0;
+  for (const Quadrant& q : t.leaves) leaf_area += std::pow(std::ldexp(t.lattice.root_size, -q.level), 2);
+  EXPECT_NEAR(mesh_area(mesh), leaf_area, 1e-9 * leaf_area);
+}
+
+TEST(Pipeline, EveryInputGivesAConformingBalancedMesh) {
+  const std::vector<std::string> files = all_inputs();
+  ASSERT_FALSE(files.empty());
+  for (const std::string& f : files) {
+    // The 100k-vertex outline is exercised by the CLI test; keep this one quick.
+    const int level = f.find("100k") != std::string::npos ? 4 : 6;
+    expect_conforming_and_balanced(f, 0, level, TransitionStyle::QuadRich);
+    expect_conforming_and_balanced(f, 2, level - 1, TransitionStyle::Reference);
+  }
+}
+
+TEST(Pipeline, QuadRichTransitionsGiveMoreQuads) {
+  for (const std::string& f : all_inputs()) {
+    if (f.find("100k") != std::string::npos) continue;
+    Options options;
+    options.surface_level = 5;
+    const Domain domain = Domain::from_file(f, options);
+    options.transitions = TransitionStyle::Reference;
+    const MeshStats ref = generate_mesh(domain, options).stats;
+    options.transitions = TransitionStyle::QuadRich;
+    const MeshStats rich = generate_mesh(domain, options).stats;
+    const auto share = [](const MeshStats& s) { return double(s.quads) / double(s.quads + s.triangles + s.polygons); };
+    EXPECT_GE(share(rich), share(ref)) << f;
+  }
+}
+
+TEST(Pipeline, RejectsLevelsAboveTheMaximum) {
+  Options options;
+  const Domain domain = Domain::from_polylines(test::make_input({test::square(0, 0, 1)}), options);
+  options.surface_level = kMaxRequestedLevel + 1;
+  EXPECT_THROW(generate_mesh(domain, options), std::invalid_argument);
+}
+
+TEST(Pipeline, AllLevelGivesAUniformGridInsideASquare) {
+  Options options;
+  options.all_level = 3;
+  const Domain domain = Domain::from_polylines(test::make_input({test::square(0, 0, 1)}), options);
+  const MeshResult r = generate_mesh(domain, options);
+  EXPECT_EQ(r.mesh.num_cells(), 64u);
+  EXPECT_EQ(r.stats.quads, 64u);
+  EXPECT_EQ(r.mesh.num_nodes(), 81u);
+}
+
+}  // namespace
+}  // namespace mixquad

@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "quadtree/quadtree.hpp"
+
+namespace mixquad {
+namespace {
+
+TEST(Morton, ChildrenFollowTheirParentInOrder) {
+  const Quadrant root{0, 0, 0, Location::Inside};
+  std::uint64_t last = 0;
+  for (int k = 0; k < 4; ++k) {
+    const Quadrant c = root.child(k);
+    const std::uint64_t key = morton_key(c.x, c.y);
+    if (k > 0) EXPECT_GT(key, last);
+    last = key;
+    // A child's descendants all come before the next child's corner.
+    const Quadrant g = c.child(3);
+    if (k < 3) EXPECT_LT(morton_key(g.x, g.y), morton_key(root.child(k + 1).x, root.child(k + 1).y));
+  }
+}
+
+TEST(Morton, InterleavesBits) {
+  EXPECT_EQ(morton_key(1, 0), 1u);
+  EXPECT_EQ(morton_key(0, 1), 2u);
+  EXPECT_EQ(morton_key(3, 3), 15u);
+  EXPECT_EQ(morton_key(0xFFFFFFFFu, 0), 0x5555555555555555ull);
+}
+
+TEST(Lattice, CoversTheBoxWithPowerOfTwoRoots) {
+  const Lattice l = Lattice::covering(-0.3, 2.0, 10.0, 2.5);
+  int e;
+  EXPECT_EQ(std::frexp(l.root_size, &e), 0.5);
+  EXPECT_LE(l.origin_x, -0.3);
+  EXPECT_LE(l.origin_y, 2.0);
+  EXPECT_GE(l.origin_x + l.roots_x * l.root_size, 10.0);
+  EXPECT_GE(l.origin_y + l.roots_y * l.root_size, 2.5);
+  EXPECT_GE(l.root_size, 0.5);
+  EXPECT_GT(l.roots_x, 1);
+}
+
+TEST(Lattice, LongThinBoxesKeepTheRootCountBounded) {
+  const Lattice l = Lattice::covering(0, 0, 1e6, 1e-3);
+  EXPECT_LE(l.roots_x, kMaxRootsPerAxis + 1);
+  EXPECT_EQ(l.roots_y, 1);
+}
+
+TEST(Quadtree, FindLeafLocatesContainingLeaf) {
+  Quadtree t;
+  const Quadrant root{0, 0, 0, Location::Inside};
+  // Leaves: children 0, 1, 3 of the root and the four grandchildren of child 2.
+  for (int k = 0; k < 4; ++k) {
+    if (k == 2) {
+      for (int g = 0; g < 4; ++g) t.push(root.child(2).child(g), nullptr, nullptr);
+    } else {
+      t.push(root.child(k), nullptr, nullptr);
+    }
+  }
+  const std::uint32_t h = root.side() / 2, q = h / 2;
+  EXPECT_EQ(t.find_leaf(0, 0), 0);
+  EXPECT_EQ(t.find_leaf(h, 0), 1);
+  EXPECT_EQ(t.find_leaf(q, h), 3);      // grandchild 1 of child 2
+  EXPECT_EQ(t.find_leaf(q, h + q), 5);  // grandchild 3 of child 2
+  EXPECT_EQ(t.find_leaf(h + 5, h + 5), 6);
+  EXPECT_EQ(t.find_leaf(-1, 0), -1);
+  EXPECT_EQ(t.find_leaf(2 * h, 0), -1);
+  EXPECT_EQ(t.max_level(), 2);
+}
+
+}  // namespace
+}  // namespace mixquad

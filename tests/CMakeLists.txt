@@ -24,3 +24,8 @@ add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_COMMAND} -E env MIXQUAD_BIN=$<TARGET_FILE:mixquad_cli>
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 1200)
+
+# find_package(mixquad) from another project, against an installed copy.
+add_test(NAME install_find_package
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/find_package_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(install_find_package PROPERTIES TIMEOUT 300)

@@ -78,7 +78,7 @@ std::size_t balance(Quadtree& tree, const Geometry& geometry) {
     if (requests.empty()) continue;
     Quadtree out;
     out.lattice = tree.lattice;
-    out.leaves.reserve(tree.size() + 3 * requests.size());
+    out.reserve(tree.size() + 3 * requests.size());
     const std::uint32_t* segs = tree.seg_id.data();
     std::size_t r = 0;
     for (std::size_t i = 0; i < tree.size(); ++i) {

@@ -13,14 +13,14 @@ namespace {
 using detail::DataLine;
 using detail::TextLines;
 
-bool is_section(const DataLine& line) { return line.text().front() == '['; }
+bool is_section(const DataLine& line) { return line.text.front() == '['; }
 
 // "[Vertices, ARRAY1<POINT3D>]" -> "Vertices".
 std::string_view section_name(const TextLines& text, const DataLine& line) {
-  if (line.text().back() != ']') {
-    text.fail(line.number, "malformed section header '" + std::string(line.text()) + "'");
+  if (line.text.back() != ']') {
+    text.fail(line.number, "malformed section header '" + std::string(line.text) + "'");
   }
-  std::string_view name = line.text().substr(1, line.text().find_first_of(",]") - 1);
+  std::string_view name = line.text.substr(1, line.text.find_first_of(",]") - 1);
   while (!name.empty() && (name.back() == ' ' || name.back() == '\t')) name.remove_suffix(1);
   while (!name.empty() && (name.front() == ' ' || name.front() == '\t')) name.remove_prefix(1);
   return name;
@@ -29,21 +29,21 @@ std::string_view section_name(const TextLines& text, const DataLine& line) {
 // Reads the count line of a counted section and checks that the items are all there.
 std::uint64_t take_count(TextLines& text, const DataLine& header, const char* what) {
   if (text.at_end() || is_section(text.peek())) {
-    text.fail(header.number, "section " + std::string(header.text()) + " has no count line");
+    text.fail(header.number, "section " + std::string(header.text) + " has no count line");
   }
-  const DataLine& line = text.take();
-  text.expect_fields(line, 1, (std::string(what) + " count").c_str(), std::string("<#") + what + ">");
+  const DataLine line = text.take();
+  text.expect_fields(line, 1, "count line", std::string("<#") + what + ">");
   const std::uint64_t count = text.count(line, 0, what);
   text.expect_lines(line, count, what);
   return count;
 }
 
 // The next item of a counted section; a section header there means the count is too large.
-const DataLine& take_item(TextLines& text, const DataLine& header, std::uint64_t i,
-                          std::uint64_t count, const char* what) {
-  const DataLine& line = text.take();
+DataLine take_item(TextLines& text, const DataLine& header, std::uint64_t i, std::uint64_t count,
+                   const char* what) {
+  const DataLine line = text.take();
   if (is_section(line)) {
-    text.fail(header.number, "section " + std::string(header.text()) + " declares " +
+    text.fail(header.number, "section " + std::string(header.text) + " declares " +
                                  std::to_string(count) + " " + what + " but has only " +
                                  std::to_string(i));
   }
@@ -62,7 +62,7 @@ void read_vertices(TextLines& text, const DataLine& header, InputPolylines& inpu
 void read_edges(TextLines& text, const DataLine& header, InputPolylines& input) {
   const std::uint64_t count = take_count(text, header, "edges");
   for (std::uint64_t i = 0; i < count; ++i) {
-    const DataLine& line = take_item(text, header, i, count, "edges");
+    const DataLine line = take_item(text, header, i, count, "edges");
     if (line.size != 2 && line.size != 3) text.fail_fields(line, "edge line", "<a> <b> -1");
     input.segments.push_back(
         {text.index(line, 0, "vertex index"), text.index(line, 1, "vertex index"), line.number});
@@ -77,8 +77,8 @@ void read_polyline_line(const TextLines& text, const DataLine& line, InputPolyli
     text.fail_fields(line, "polyline line", "<n> <v0> ... <v(n-1)> -1");
   }
   if (n < 3) {
-    text.fail(line.number, "polyline has " + std::to_string(n) +
-                               " vertices: a closed loop needs at least 3");
+    text.fail(line.number,
+              "polyline has " + std::to_string(n) + " vertices: a closed loop needs at least 3");
   }
   detail::add_closed_loop(text, line, 1, static_cast<std::size_t>(n), input);
 }
@@ -109,9 +109,9 @@ InputPolylines read_mdl(const std::string& path) {
   input.index_base = 0;
   int vertices_header = 0;  // line of the [Vertices] header, 0 before it
   while (!text.at_end()) {
-    const DataLine& header = text.take();
+    const DataLine header = text.take();
     if (!is_section(header)) {
-      text.fail(header.number, "data outside a section: '" + std::string(header.text()) + "'");
+      text.fail(header.number, "data outside a section: '" + std::string(header.text) + "'");
     }
     const std::string_view name = section_name(text, header);
     if (name == "Vertices") {

@@ -16,8 +16,8 @@ using detail::TextLines;
 constexpr const char* kCountsLayout = "<#vertices> <#faces> <#edges>";
 
 // Returns the line holding the counts: the OFF line itself or the one after it.
-const DataLine& take_counts(TextLines& text) {
-  const DataLine& header = text.take();
+DataLine take_counts(TextLines& text) {
+  const DataLine header = text.take();
   if (header[0] != "OFF") {
     text.fail(header.number, "expected the 'OFF' header, got '" + std::string(header[0]) + "'");
   }
@@ -26,7 +26,7 @@ const DataLine& take_counts(TextLines& text) {
     return header;
   }
   if (text.at_end()) text.fail(header.number, "the file ends after 'OFF': no counts line");
-  const DataLine& counts = text.take();
+  const DataLine counts = text.take();
   text.expect_fields(counts, 3, "counts line", kCountsLayout);
   return counts;
 }
@@ -39,8 +39,8 @@ void read_face(const TextLines& text, const DataLine& line, InputPolylines& inpu
     text.fail_fields(line, "face line", "<k> <v0> ... <v(k-1)> [colour]");
   }
   if (k < 3) {
-    text.fail(line.number, "face has " + std::to_string(k) +
-                               " vertices: a closed loop needs at least 3");
+    text.fail(line.number,
+              "face has " + std::to_string(k) + " vertices: a closed loop needs at least 3");
   }
   detail::add_closed_loop(text, line, 1, static_cast<std::size_t>(k), input);
 }
@@ -52,7 +52,7 @@ InputPolylines read_off(const std::string& path) {
   InputPolylines input;
   input.file = path;
   input.index_base = 0;
-  const DataLine& counts = take_counts(text);
+  const DataLine counts = take_counts(text);
   const std::size_t first = counts.size - 3;  // counts follow "OFF" when on its line
   const std::uint64_t vertices = text.count(counts, first, "vertices");
   const std::uint64_t faces = text.count(counts, first + 1, "faces");
@@ -65,8 +65,8 @@ InputPolylines read_off(const std::string& path) {
   text.expect_lines(counts, faces, "faces");
   for (std::uint64_t i = 0; i < faces; ++i) read_face(text, text.take(), input);
   if (!text.at_end()) {
-    const DataLine& line = text.peek();
-    text.fail(line.number, "unexpected data after the faces: '" + std::string(line.text()) + "'");
+    const DataLine line = text.peek();
+    text.fail(line.number, "unexpected data after the faces: '" + std::string(line.text) + "'");
   }
   return input;
 }

@@ -22,9 +22,8 @@ void check_numbering(const TextLines& text, const DataLine& line, std::uint64_t 
     }
     base = number;
   } else if (number != base + i) {
-    text.fail(line.number, std::string(what) + " index " + std::to_string(number) +
-                               ", expected " + std::to_string(base + i) + ": " + what +
-                               "s must be numbered consecutively");
+    text.fail(line.number, std::string(what) + " index " + std::to_string(number) + ", expected " +
+                               std::to_string(base + i) + ": indices must be consecutive");
   }
 }
 
@@ -32,8 +31,8 @@ std::uint64_t marker_count(const TextLines& text, const DataLine& header, std::s
                            const char* what) {
   const std::uint64_t markers = text.count(header, k, what);
   if (markers > 1) {
-    text.fail(header.number, std::string("number of ") + what + " must be 0 or 1, got " +
-                                 std::to_string(markers));
+    text.fail(header.number,
+              std::string("number of ") + what + " must be 0 or 1, got " + std::to_string(markers));
   }
   return markers;
 }
@@ -50,14 +49,9 @@ struct VertexColumns {
   }
 };
 
-const DataLine& take_header(TextLines& text, const char* missing) {
-  if (text.at_end()) text.fail(0, missing);
-  return text.take();
-}
-
 void read_vertex_line(TextLines& text, const VertexColumns& columns, std::uint64_t i,
                       std::uint64_t& base, InputPolylines& input) {
-  const DataLine& line = text.take();
+  const DataLine line = text.take();
   // Compared without forming 3 + attributes + markers, which a hostile count could overflow.
   if (line.size < 3 + columns.markers || line.size - 3 - columns.markers != columns.attributes) {
     text.fail_fields(line, "vertex line", columns.layout());
@@ -70,7 +64,7 @@ void read_vertex_line(TextLines& text, const VertexColumns& columns, std::uint64
 }
 
 void read_vertices(TextLines& text, InputPolylines& input) {
-  const DataLine& header = text.take();
+  const DataLine header = text.take();
   text.expect_fields(header, 4, "vertex header", "<#vertices> <dim=2> <#attributes> <#markers>");
   const std::uint64_t count = text.count(header, 0, "vertices");
   const std::uint64_t dimension = text.count(header, 1, "dimensions");
@@ -81,27 +75,32 @@ void read_vertices(TextLines& text, InputPolylines& input) {
   columns.attributes = text.count(header, 2, "attributes");
   columns.markers = marker_count(text, header, 3, "vertex markers");
   if (count == 0) {
-    text.fail(header.number,
-              "0 vertices: vertices in a separate .node file are not supported");
+    text.fail(header.number, "0 vertices: vertices in a separate .node file are not supported");
   }
   text.expect_lines(header, count, "vertices");
+  // Safe now: count is at most the number of data lines the file holds.
+  input.points.reserve(count);
+  input.point_line.reserve(count);
   std::uint64_t base = 0;
   for (std::uint64_t i = 0; i < count; ++i) read_vertex_line(text, columns, i, base, input);
   input.index_base = static_cast<int>(base);
 }
 
 void read_segments(TextLines& text, InputPolylines& input) {
-  const DataLine& header =
-      take_header(text, "the file ends after the vertices: no segment header '<#segments> <#markers>'");
+  if (text.at_end()) {
+    text.fail(0, "the file ends after the vertices: no segment header '<#segments> <#markers>'");
+  }
+  const DataLine header = text.take();
   text.expect_fields(header, 2, "segment header", "<#segments> <#markers>");
   const std::uint64_t count = text.count(header, 0, "segments");
   const std::uint64_t markers = marker_count(text, header, 1, "segment markers");
   text.expect_lines(header, count, "segments");
+  input.segments.reserve(count);  // bounded by the file, checked just above
   const char* layout = markers == 1 ? "<index> <a> <b> <marker>" : "<index> <a> <b>";
   const auto base = static_cast<std::uint32_t>(input.index_base);
   std::uint64_t numbering = 0;
   for (std::uint64_t i = 0; i < count; ++i) {
-    const DataLine& line = text.take();
+    const DataLine line = text.take();
     text.expect_fields(line, 3 + markers, "segment line", layout);
     check_numbering(text, line, i, numbering, "segment", "segment index");
     InputSegment segment;
@@ -116,13 +115,13 @@ void read_segments(TextLines& text, InputPolylines& input) {
 }
 
 void read_holes(TextLines& text, InputPolylines& input) {
-  const DataLine& header = text.take();
+  const DataLine header = text.take();
   text.expect_fields(header, 1, "hole header", "<#holes>");
   const std::uint64_t count = text.count(header, 0, "holes");
   text.expect_lines(header, count, "holes");
   std::uint64_t numbering = 0;
   for (std::uint64_t i = 0; i < count; ++i) {
-    const DataLine& line = text.take();
+    const DataLine line = text.take();
     text.expect_fields(line, 3, "hole line", "<index> <x> <y>");
     check_numbering(text, line, i, numbering, "hole", "hole index");
     input.holes.push_back({text.coordinate(line, 1, "x"), text.coordinate(line, 2, "y")});
@@ -133,16 +132,16 @@ void read_holes(TextLines& text, InputPolylines& input) {
 // Regional attributes and area constraints mean nothing to a quadtree mesher: they are
 // checked for well-formedness only, so that a malformed file is not half understood.
 void skip_regions(TextLines& text) {
-  const DataLine& header = text.take();
+  const DataLine header = text.take();
   text.expect_fields(header, 1, "regional attribute header", "<#regions>");
   const std::uint64_t count = text.count(header, 0, "regional attributes");
   text.expect_lines(header, count, "regional attributes");
   std::uint64_t numbering = 0;
   for (std::uint64_t i = 0; i < count; ++i) {
-    const DataLine& line = text.take();
+    const DataLine line = text.take();
     if (line.size != 4 && line.size != 5) {
       text.fail_fields(line, "regional attribute line",
-                  "<index> <x> <y> <attribute> [<maximum area>]");
+                       "<index> <x> <y> <attribute> [<maximum area>]");
     }
     check_numbering(text, line, i, numbering, "region", "region index");
     text.coordinate(line, 1, "x");
@@ -163,8 +162,9 @@ InputPolylines read_poly(const std::string& path) {
   if (!text.at_end()) read_holes(text, input);  // a missing hole section means no holes
   if (!text.at_end()) skip_regions(text);
   if (!text.at_end()) {
-    const DataLine& line = text.peek();
-    text.fail(line.number, "unexpected data after the last section: '" + std::string(line.text()) + "'");
+    const DataLine line = text.peek();
+    text.fail(line.number,
+              "unexpected data after the last section: '" + std::string(line.text) + "'");
   }
   return input;
 }

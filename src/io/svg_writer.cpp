@@ -104,8 +104,7 @@ void write_svg(const Mesh& mesh, const InputPolylines* input, const std::string&
   const Frame frame(mesh, input);
   out << std::fixed << std::setprecision(2);
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << frame.width() << "\" height=\""
-      << frame.height() << "\" viewBox=\"0 0 " << frame.width() << ' ' << frame.height()
-      << "\">\n";
+      << frame.height() << "\" viewBox=\"0 0 " << frame.width() << ' ' << frame.height() << "\">\n";
   out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   out << "<g stroke=\"#444444\" stroke-width=\"0.5\" stroke-linejoin=\"round\">\n";
   write_elements(mesh, frame, CellType::Quad, "#cfe3f3", out);

@@ -4,13 +4,13 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <limits>
-#include <memory>
 
+#include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "mixquad/input.hpp"
 
@@ -28,6 +28,31 @@ std::errc parse_whole(std::string_view token, T& value) {
   return ec;
 }
 
+// from_chars reports overflow and underflow alike. They differ in the decimal exponent of
+// the first significant digit: 0 or more for an overflow. `number` is a valid decimal
+// floating-point number without a '+' sign (from_chars has accepted its pattern).
+bool overflows(std::string_view number) {
+  const std::size_t e = std::min(number.find_first_of("eE"), number.size());
+  long long magnitude = -1;  // exponent of the first significant digit of the mantissa
+  bool significant = false;
+  bool fraction = false;
+  for (const char c : number.substr(0, e)) {
+    if (c == '.') fraction = true;
+    if (c < '0' || c > '9') continue;
+    significant = significant || c != '0';
+    if (significant && !fraction) ++magnitude;
+    if (!significant && fraction) --magnitude;
+  }
+  std::string_view exponent = number.substr(std::min(e + 1, number.size()));
+  if (!exponent.empty() && exponent.front() == '+') exponent.remove_prefix(1);
+  long long value = 0;
+  if (std::from_chars(exponent.data(), exponent.data() + exponent.size(), value).ec ==
+      std::errc::result_out_of_range) {
+    return exponent.front() != '-';  // an exponent beyond 2^63 decides alone
+  }
+  return magnitude + value >= 0;
+}
+
 double parse_floating(std::string_view token, const char* what, const char* noun) {
   // from_chars rejects a leading '+', which some writers emit ("+7.0" in .mdl files).
   const bool plus = !token.empty() && token.front() == '+';
@@ -40,13 +65,11 @@ double parse_floating(std::string_view token, const char* what, const char* noun
   const std::errc ec = parse_whole(body, value);
   if (ec == std::errc::invalid_argument) throw not_a_number();
   if (ec == std::errc::result_out_of_range) {
-    // from_chars reports overflow and underflow alike and leaves `value` alone; the pattern
-    // is already known to be a plain decimal number, so strtod only tells the two apart.
-    value = std::strtod(std::string(body).c_str(), nullptr);
-    if (std::isinf(value)) {
+    if (overflows(body)) {
       throw ParseError(std::string(what) + ": " + noun + " " + quoted(token) +
                        " overflows a double");
     }
+    value = 0.0;  // an underflow: closer to 0 than any double can tell apart from it
   }
   if (!std::isfinite(value)) {
     throw ParseError(std::string(what) + ": non-finite " + noun + " " + quoted(token));
@@ -73,11 +96,10 @@ std::uint64_t parse_count(std::string_view token, const char* what) {
   if (ec != std::errc{}) {
     std::int64_t negative = 0;
     if (parse_whole(token, negative) == std::errc{} && negative < 0) {
-      throw ParseError("negative number of " + std::string(what) + " (" + std::string(token) +
-                       ")");
+      throw ParseError("negative number of " + std::string(what) + " (" + std::string(token) + ")");
     }
-    throw ParseError("number of " + std::string(what) +
-                     ": expected a non-negative integer, got " + quoted(token));
+    throw ParseError("number of " + std::string(what) + ": expected a non-negative integer, got " +
+                     quoted(token));
   }
   return value;
 }
@@ -90,8 +112,7 @@ std::uint32_t parse_index(std::string_view token, const char* what) {
                      std::to_string(std::numeric_limits<std::uint32_t>::max()) + ")");
   }
   if (ec != std::errc{}) {
-    throw ParseError(std::string(what) + ": expected a non-negative integer, got " +
-                     quoted(token));
+    throw ParseError(std::string(what) + ": expected a non-negative integer, got " + quoted(token));
   }
   return static_cast<std::uint32_t>(value);
 }
@@ -110,102 +131,137 @@ std::int64_t parse_integer(std::string_view token, const char* what) {
 
 namespace {
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
+// Closes a file descriptor on every path out, so that errno survives until it is reported.
+struct Descriptor {
+  int fd;
+  ~Descriptor() {
+    if (fd >= 0) ::close(fd);
+  }
 };
 
-std::string read_whole_file(const std::string& path) {
-  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
-  if (!file) throw InputError(path, 0, std::string("cannot open file: ") + std::strerror(errno));
-  std::string content;
+}  // namespace
+
+FileBytes::FileBytes(const std::string& path) {
+  const auto fail = [&](const char* what, int error) {
+    throw InputError(path, 0, std::string(what) + ": " + std::strerror(error));
+  };
+  const Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
   struct stat status {};
-  if (::fstat(::fileno(file.get()), &status) == 0 && status.st_size > 0) {
-    content.reserve(static_cast<std::size_t>(status.st_size));
+  if (file.fd < 0 || ::fstat(file.fd, &status) != 0) fail("cannot open file", errno);
+  if (S_ISDIR(status.st_mode)) fail("cannot read file", EISDIR);
+  if (S_ISREG(status.st_mode) && status.st_size > 0) {
+    size_ = static_cast<std::size_t>(status.st_size);
+    void* map = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, file.fd, 0);
+    if (map != MAP_FAILED) map_ = map;
   }
+  if (map_) return;
+  // Pipes, special files, or a failed mmap: read.
   char buffer[1 << 16];
-  std::size_t got = 0;
-  while ((got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) content.append(buffer, got);
-  // A directory opens fine on Linux and fails on the first read (EISDIR).
-  if (std::ferror(file.get())) {
-    throw InputError(path, 0, std::string("cannot read file: ") + std::strerror(errno));
+  ssize_t got = 0;
+  while ((got = ::read(file.fd, buffer, sizeof buffer)) != 0) {
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) fail("cannot read file", errno);
+    copy_.append(buffer, static_cast<std::size_t>(got));
   }
-  return content;
+  size_ = copy_.size();
 }
+
+FileBytes::~FileBytes() {
+  if (map_) ::munmap(map_, size_);
+}
+
+std::string_view FileBytes::view() const {
+  return map_ ? std::string_view(static_cast<const char*>(map_), size_) : std::string_view(copy_);
+}
+
+namespace {
 
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
 
 }  // namespace
 
-TextLines::TextLines(std::string path) : path_(std::move(path)), content_(read_whole_file(path_)) {
+TextLines::TextLines(std::string path)
+    : path_(std::move(path)), bytes_(path_), content_(bytes_.view()) {
   if (content_.empty()) fail(0, "empty file");
   if (const void* nul = std::memchr(content_.data(), '\0', content_.size())) {
     const auto offset = static_cast<const char*>(nul) - content_.data();
     fail(0, "binary data (NUL byte at offset " + std::to_string(offset) + ")");
   }
-  std::string_view text(content_);
-  const std::string_view bom = "\xEF\xBB\xBF";
-  if (text.substr(0, bom.size()) == bom) text.remove_prefix(bom.size());
-  split(text);
-  if (lines_.empty()) {
-    const bool comments = content_.find('#') != std::string::npos;
+  cursor_.next = content_.data();
+  if (content_.substr(0, 3) == "\xEF\xBB\xBF") cursor_.next += 3;  // UTF-8 byte order mark
+  remaining_ = count_data_lines();
+  if (remaining_ == 0) {
+    const bool comments = content_.find('#') != std::string_view::npos;
     fail(0, comments ? "no data (only comments)" : "no data (only blank lines)");
   }
 }
 
-// Splits at LF, CRLF or CR, drops '#' comments and blank lines, and calls sink.token(t)
-// for each token and sink.line(number) at the end of each data line.
-template <class Sink>
-void TextLines::scan(std::string_view text, Sink& sink) {
-  int number = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const std::size_t end = std::min(text.find_first_of("\r\n", pos), text.size());
-    std::string_view line = text.substr(pos, end - pos);
-    ++number;
-    pos = end;
-    if (pos < text.size() && text[pos] == '\r') ++pos;
-    if (pos < text.size() && text[pos] == '\n') ++pos;
-    line = line.substr(0, line.find('#'));
-    bool data = false;
-    std::size_t i = 0;
-    while (i < line.size()) {
-      while (i < line.size() && is_blank(line[i])) ++i;
-      const std::size_t start = i;
-      while (i < line.size() && !is_blank(line[i])) ++i;
-      if (i > start) {
-        sink.token(line.substr(start, i - start));
-        data = true;
-      }
-    }
-    if (data) sink.line(number);
-  }
+std::size_t TextLines::count_data_lines() const {
+  std::size_t count = 0;
+  Cursor cursor = cursor_;
+  while (!advance(cursor).empty()) ++count;
+  return count;
 }
 
-// Two passes, counting then storing, so that both arrays are allocated once at their exact
-// size: on a 100000-vertex file, growing them costs more than the parsing itself.
-void TextLines::split(std::string_view text) {
-  struct Counter {
-    std::size_t tokens = 0, lines = 0;
-    void token(std::string_view) { ++tokens; }
-    void line(int) { ++lines; }
-  } counter;
-  scan(text, counter);
-  tokens_.reserve(counter.tokens);
-  lines_.reserve(counter.lines);
-  struct Store {
-    TextLines& self;
-    std::size_t first = 0;
-    void token(std::string_view t) { self.tokens_.push_back(t); }
-    void line(int number) {
-      DataLine data;
-      data.tokens = self.tokens_.data() + first;  // stable: reserved above
-      data.size = static_cast<std::uint32_t>(self.tokens_.size() - first);
-      data.number = number;
-      self.lines_.push_back(data);
-      first = self.tokens_.size();
+// Lines end at LF, CRLF or CR; '#' starts a comment; blank lines are skipped. Returns an
+// empty view at the end of the file.
+std::string_view TextLines::advance(Cursor& cursor) const {
+  const char* const end = content_.data() + content_.size();
+  const char* p = cursor.next;
+  while (p < end) {
+    const char* line_end = p;
+    while (line_end < end && *line_end != '\n' && *line_end != '\r') ++line_end;
+    const char* next = line_end;
+    if (next < end && *next == '\r') ++next;
+    if (next < end && *next == '\n') ++next;
+    ++cursor.line;
+    const void* hash = std::memchr(p, '#', static_cast<std::size_t>(line_end - p));
+    const char* data_end = hash ? static_cast<const char*>(hash) : line_end;
+    while (p < data_end && is_blank(*p)) ++p;
+    while (data_end > p && is_blank(data_end[-1])) --data_end;
+    if (p < data_end) {
+      cursor.next = next;
+      return {p, static_cast<std::size_t>(data_end - p)};
     }
-  } store{*this};
-  scan(text, store);
+    p = next;
+  }
+  cursor.next = end;
+  return {};
+}
+
+DataLine TextLines::peek() const {
+  Cursor cursor = cursor_;
+  const std::string_view text = advance(cursor);
+  return tokenize(text, cursor.line);
+}
+
+DataLine TextLines::take() {
+  --remaining_;
+  const std::string_view text = advance(cursor_);
+  return tokenize(text, cursor_.line);
+}
+
+// Splits a data line (no leading or trailing blank) at runs of blanks.
+DataLine TextLines::tokenize(std::string_view text, int number) {
+  DataLine line;
+  line.number = number;
+  line.text = text;
+  const char* p = text.data();
+  const char* const end = p + text.size();
+  while (p < end) {
+    while (is_blank(*p)) ++p;  // the text ends with a non-blank, so this stops in range
+    const char* start = p;
+    while (p < end && !is_blank(*p)) ++p;
+    const std::string_view token(start, static_cast<std::size_t>(p - start));
+    if (line.size < DataLine::kInline) {
+      line.inline_[line.size] = token;
+    } else {
+      if (line.size == DataLine::kInline) line.heap_.assign(line.inline_, line.inline_ + line.size);
+      line.heap_.push_back(token);
+    }
+    ++line.size;
+  }
+  return line;
 }
 
 void TextLines::fail(int line, const std::string& message) const {
@@ -280,8 +336,8 @@ void add_planar_vertex(const TextLines& text, const DataLine& line, double& firs
   input.point_line.push_back(line.number);
 }
 
-void add_closed_loop(const TextLines& text, const DataLine& line, std::size_t first,
-                     std::size_t n, InputPolylines& input) {
+void add_closed_loop(const TextLines& text, const DataLine& line, std::size_t first, std::size_t n,
+                     InputPolylines& input) {
   const std::uint32_t v0 = text.index(line, first, "vertex index");
   std::uint32_t a = v0;
   for (std::size_t k = 1; k <= n; ++k) {

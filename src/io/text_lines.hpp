@@ -1,7 +1,7 @@
 // Shared tokenizer for the line-oriented input formats (.poly, .mdl, .off).
 //
-// The whole file is read at once and split into data lines (comments and blank lines
-// dropped), so a reader can always tell how many data lines remain: a declared count is
+// The whole file is in memory and its data lines (comments and blank lines dropped) are
+// counted up front, so a reader can always tell how many remain: a declared count is
 // checked against that before anything is sized from it, which makes truncated files and
 // absurd counts (10^13 vertices) fail fast and without allocating.
 #pragma once
@@ -36,32 +36,60 @@ std::uint32_t parse_index(std::string_view token, const char* what);
 // Any signed integer (boundary markers).
 std::int64_t parse_integer(std::string_view token, const char* what);
 
-// One non-empty line after comment stripping (16 bytes: a large file has many).
-struct DataLine {
-  const std::string_view* tokens = nullptr;
-  std::uint32_t size = 0;  // number of tokens, at least 1
-  int number = 0;          // 1-based line number in the file
-  std::string_view operator[](std::size_t k) const { return tokens[k]; }
-  // The line without its comment and surrounding blanks.
-  std::string_view text() const {
-    const char* end = tokens[size - 1].data() + tokens[size - 1].size();
-    return {tokens[0].data(), static_cast<std::size_t>(end - tokens[0].data())};
-  }
+// The bytes of a file: mapped when it is a regular file (no copy, and on some systems far
+// fewer page faults than reading into fresh memory), read otherwise (pipes, special files).
+// Inputs are not expected to be truncated by another process while they are read, which a
+// mapping would not survive.
+class FileBytes {
+ public:
+  explicit FileBytes(const std::string& path);  // throws InputError "cannot open file: ..."
+  ~FileBytes();
+  FileBytes(const FileBytes&) = delete;
+  FileBytes& operator=(const FileBytes&) = delete;
+  std::string_view view() const;
+
+ private:
+  void* map_ = nullptr;
+  std::size_t size_ = 0;
+  std::string copy_;  // the bytes when not mapped
 };
 
-// The data lines of one file, consumed front to back by a reader.
+// One non-empty line after comment stripping, split at blanks (spaces, tabs).
+class DataLine {
+ public:
+  int number = 0;         // 1-based line number in the file
+  std::size_t size = 0;   // number of tokens, at least 1
+  std::string_view text;  // the line without its comment and surrounding blanks
+
+  std::string_view operator[](std::size_t k) const {
+    return size <= kInline ? inline_[k] : heap_[k];
+  }
+
+ private:
+  friend class TextLines;
+  // Most lines have a few tokens: those need no allocation.
+  static constexpr std::size_t kInline = 8;
+  std::string_view inline_[kInline];
+  std::vector<std::string_view> heap_;  // every token, when there are more than kInline
+};
+
+// The data lines of one file, consumed front to back by a reader. Nothing is stored per
+// line: a first pass counts the data lines (for remaining()), and each line is found and
+// tokenized again when it is taken. On a 100000-vertex file, storing every line or token
+// costs more in memory traffic than the parsing itself.
 class TextLines {
  public:
-  // Throws InputError: "cannot open file", "empty file", "binary data (NUL byte at offset N)".
+  // Throws InputError: "cannot open file", "empty file", "binary data (NUL byte at offset N)",
+  // "no data (only comments)".
   explicit TextLines(std::string path);
   TextLines(const TextLines&) = delete;
   TextLines& operator=(const TextLines&) = delete;
 
   const std::string& path() const { return path_; }
-  bool at_end() const { return next_ == lines_.size(); }
-  std::size_t remaining() const { return lines_.size() - next_; }
-  const DataLine& peek() const { return lines_[next_]; }
-  const DataLine& take() { return lines_[next_++]; }
+  bool at_end() const { return remaining_ == 0; }
+  std::size_t remaining() const { return remaining_; }
+  DataLine peek() const;
+  DataLine take();
 
   [[noreturn]] void fail(int line, const std::string& message) const;
   // "<what> has 8 fields, expected '<layout>'".
@@ -80,19 +108,26 @@ class TextLines {
   std::int64_t integer(const DataLine& line, std::size_t k, const char* what) const;
 
   // Fails at `header` unless `count` data lines remain:
-  // "declares 10 vertices but only 7 data lines follow (truncated?)".
+  // "declares 10 vertices but only 7 data lines follow (truncated?)". Once it has passed,
+  // `count` is bounded by the file's size and may be used to reserve memory.
   void expect_lines(const DataLine& header, std::uint64_t count, const char* what) const;
 
  private:
-  template <class Sink>
-  static void scan(std::string_view text, Sink& sink);
-  void split(std::string_view text);
+  // Where the search for the next data line resumes.
+  struct Cursor {
+    const char* next = nullptr;
+    int line = 0;  // number of the last line passed
+  };
+  // Moves past the next data line and returns its text; an empty view at the end.
+  std::string_view advance(Cursor& cursor) const;
+  std::size_t count_data_lines() const;
+  static DataLine tokenize(std::string_view text, int number);
 
   std::string path_;
-  std::string content_;
-  std::vector<std::string_view> tokens_;
-  std::vector<DataLine> lines_;
-  std::size_t next_ = 0;
+  FileBytes bytes_;
+  std::string_view content_;
+  Cursor cursor_;
+  std::size_t remaining_ = 0;
 };
 
 // Helpers for the formats with 3D points and closed polylines (.mdl, .off).
@@ -103,7 +138,7 @@ void add_planar_vertex(const TextLines& text, const DataLine& line, double& firs
                        InputPolylines& input);
 // Appends the segments v0-v1, ..., v(n-1)-v0 of the closed loop whose 0-based vertex
 // indices are tokens first .. first+n-1 of the line.
-void add_closed_loop(const TextLines& text, const DataLine& line, std::size_t first,
-                     std::size_t n, InputPolylines& input);
+void add_closed_loop(const TextLines& text, const DataLine& line, std::size_t first, std::size_t n,
+                     InputPolylines& input);
 
 }  // namespace mixquad::detail

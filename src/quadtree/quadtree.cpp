@@ -64,11 +64,10 @@ std::int64_t Quadtree::find_leaf(std::int64_t px, std::int64_t py) const {
   const auto uy = static_cast<std::uint32_t>(py);
   const std::uint64_t key = morton_key(ux, uy);
   // The leaf containing p is the last leaf whose corner key is <= key(p).
-  auto it = std::upper_bound(leaves.begin(), leaves.end(), key,
-                             [](std::uint64_t k, const Quadrant& q) { return k < morton_key(q.x, q.y); });
-  if (it == leaves.begin()) return -1;
-  --it;
-  return it->contains(ux, uy) ? it - leaves.begin() : -1;
+  const auto it = std::upper_bound(keys.begin(), keys.end(), key);
+  if (it == keys.begin()) return -1;
+  const std::int64_t i = it - keys.begin() - 1;
+  return leaves[i].contains(ux, uy) ? i : -1;
 }
 
 int Quadtree::max_level() const {
@@ -79,6 +78,7 @@ int Quadtree::max_level() const {
 
 void Quadtree::push(const Quadrant& q, const std::uint32_t* segs_begin, const std::uint32_t* segs_end) {
   leaves.push_back(q);
+  keys.push_back(morton_key(q.x, q.y));
   seg_id.insert(seg_id.end(), segs_begin, segs_end);
   seg_offset.push_back(static_cast<std::uint32_t>(seg_id.size()));
 }

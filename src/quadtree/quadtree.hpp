@@ -69,6 +69,7 @@ struct Lattice {
 struct Quadtree {
   Lattice lattice;
   std::vector<Quadrant> leaves;
+  std::vector<std::uint64_t> keys;           // Morton key of each leaf's corner (sorted)
   std::vector<std::uint32_t> seg_offset{0};  // leaf i: seg_id[seg_offset[i] .. seg_offset[i+1])
   std::vector<std::uint32_t> seg_id;
 
@@ -77,6 +78,11 @@ struct Quadtree {
   // root grid or in a removed quadrant).
   std::int64_t find_leaf(std::int64_t px, std::int64_t py) const;
   int max_level() const;
+  void reserve(std::size_t n) {
+    leaves.reserve(n);
+    keys.reserve(n);
+    seg_offset.reserve(n + 1);
+  }
   // Appends a leaf with its segment list.
   void push(const Quadrant& q, const std::uint32_t* segs_begin, const std::uint32_t* segs_end);
 };

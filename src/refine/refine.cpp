@@ -10,7 +10,7 @@ namespace {
 std::size_t refine_pass(Quadtree& tree, const Geometry& geometry, const RefinementRules& rules) {
   Quadtree out;
   out.lattice = tree.lattice;
-  out.leaves.reserve(tree.size());
+  out.reserve(tree.size());
   ChildBuffer children;
   std::size_t splits = 0;
   for (std::size_t i = 0; i < tree.size(); ++i) {

@@ -102,7 +102,10 @@ TEST(TransitionTables, ReferenceMatchesMixedQuadTreeElementCounts) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Styles, TransitionTable,
-                         ::testing::Values(TransitionStyle::Reference, TransitionStyle::QuadRich));
+                         ::testing::Values(TransitionStyle::Reference, TransitionStyle::QuadRich),
+                         [](const ::testing::TestParamInfo<TransitionStyle>& info) {
+                           return std::string(info.param == TransitionStyle::Reference ? "reference" : "quad_rich");
+                         });
 
 }  // namespace
 }  // namespace mixquad

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "../test_support.hpp"
 #include "geometry/geometry.hpp"
@@ -109,7 +110,17 @@ TEST_P(GeometryOnKernel, FeaturesUseTheAngleRange) {
   EXPECT_EQ(std::count(strict->boundary().is_feature.begin(), strict->boundary().is_feature.end(), 1), 5);
 }
 
-INSTANTIATE_TEST_SUITE_P(Kernels, GeometryOnKernel, ::testing::Values(Kernel::Epick, Kernel::Epeck, Kernel::Fast));
+std::string kernel_name(const ::testing::TestParamInfo<Kernel>& info) {
+  switch (info.param) {
+    case Kernel::Fast: return "fast";
+    case Kernel::Epeck: return "epeck";
+    case Kernel::Epick: break;
+  }
+  return "epick";
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, GeometryOnKernel, ::testing::Values(Kernel::Epick, Kernel::Epeck, Kernel::Fast),
+                         kernel_name);
 
 }  // namespace
 }  // namespace mixquad

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs what mixquad needs to build and test, from Debian 12 packages only. Idempotent: it
+# installs only what is missing, and runs apt-get update only when something is.
+#   sudo scripts/install_deps.sh        (as root, sudo is not needed)
+set -eu
+packages=(
+  build-essential cmake ccache
+  libcgal-dev libgmp-dev libmpfr-dev libboost-program-options-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # The independent mesh checker (meshcheck.py) used by the tests, and SVG to PNG.
+  python3 python3-numpy python3-meshio python3-shapely librsvg2-bin
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_deps: everything is installed"
+  exit 0
+fi
+echo "install_deps: installing ${missing[*]}"
+as_root=()
+[ "$(id -u)" -eq 0 ] || as_root=(sudo)
+"${as_root[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install_deps: done"

@@ -48,6 +48,10 @@ add_library(mixquad
   src/balance/balance.cpp
   src/conform/transition_patterns.cpp
   src/conform/conform.cpp
+  src/boundary/boundary_fit.cpp
+  src/boundary/recombine.cpp
+  src/smooth/smooth.cpp
+  src/geometry/constrained_triangulation.cpp
   src/mesh/mesh_check.cpp
   src/pipeline/pipeline.cpp
 )

@@ -6,6 +6,9 @@
 
 namespace mixquad {
 
+// cell_leaf of a cell that no single quadtree leaf produced (the boundary band's cells).
+constexpr std::uint32_t kNoLeaf = 0xFFFFFFFFu;
+
 enum class CellType : std::uint8_t { Triangle = 3, Quad = 4, Polygon = 5 };
 
 struct Mesh {
@@ -13,7 +16,7 @@ struct Mesh {
   std::vector<std::uint32_t> cell_offset;  // cell c uses cell_node[cell_offset[c] .. cell_offset[c+1])
   std::vector<std::uint32_t> cell_node;    // counter-clockwise node lists
   std::vector<std::uint8_t> cell_level;    // quadtree level of the leaf the cell came from
-  std::vector<std::uint32_t> cell_leaf;    // index of that leaf in the final quadtree
+  std::vector<std::uint32_t> cell_leaf;    // index of that leaf in the final quadtree, or kNoLeaf
 
   Mesh() : cell_offset{0} {}
   std::size_t num_nodes() const { return xy.size() / 2; }

@@ -28,6 +28,14 @@ struct Options {
   Kernel kernel = Kernel::Epick;
   TransitionStyle transitions = TransitionStyle::QuadRich;
   FeatureAngles features;
+  // Fit the mesh to the input boundary; off leaves the quadtree's staircase (for inspection).
+  bool fit_boundary = true;
+  // Boundary handling may refine crossing quadrants this many levels beyond the requested
+  // ones, where a quadrant holds several features or several pieces of the boundary.
+  int boundary_extra_levels = 6;
+  // Constrained smoothing of the boundary band (boundary nodes slide, features stay).
+  bool smooth = true;
+  int smoothing_iterations = 10;
 };
 
 // Highest level -a / -s accept (the lattice is deeper, leaving room for boundary refinement).

@@ -48,6 +48,8 @@ po::options_description describe_options() {
        "geometry kernel: epick (exact predicates), epeck (exact constructions), fast (plain doubles)")
       ("feature-angle", po::value<double>()->value_name("DEG")->default_value(5.0),
        "a vertex is a sharp feature when its angle differs from 180 degrees by more than DEG")
+      ("no-smooth", po::bool_switch(), "skip the constrained smoothing of the boundary band")
+      ("staircase", po::bool_switch(), "skip boundary fitting: keep the quadtree's staircase boundary (for inspection)")
       ("check", po::bool_switch(), "check the mesh (orientation, conformity) before writing; fail if invalid")
       ("quiet", po::bool_switch(), "print nothing but warnings and errors");
   for (const PlannedFlag& f : kPlanned)
@@ -126,6 +128,8 @@ Request parse_command_line(int argc, const char* const* argv) {
   const double feature = vm["feature-angle"].as<double>();
   if (!(feature >= 0.0 && feature < 180.0)) throw UsageError{"--feature-angle must be in [0, 180) degrees"};
   r.options.features = FeatureAngles{180.0 - feature, 180.0 + feature};
+  r.options.fit_boundary = !vm["staircase"].as<bool>();
+  r.options.smooth = !vm["no-smooth"].as<bool>();
   r.write_svg = vm["svg"].as<bool>();
   r.write_vtk = vm["vtk"].as<bool>() || !r.write_svg;
   r.quality = vm["quality"].as<bool>();

@@ -64,7 +64,12 @@ std::vector<std::uint8_t> split_masks(const Quadtree& tree) {
   return masks;
 }
 
-Mesh conform(const Quadtree& tree, TransitionStyle style) {
+void node_lattice_point(std::uint64_t key, std::uint32_t& x, std::uint32_t& y) {
+  x = compact_bits(key);
+  y = compact_bits(key >> 1);
+}
+
+ConformingMesh conform(const Quadtree& tree, TransitionStyle style) {
   const std::vector<std::uint8_t> masks = split_masks(tree);
   // Nodes: the distinct lattice points the patterns use, in Morton order (good locality).
   std::vector<std::uint64_t> keys;
@@ -73,7 +78,8 @@ Mesh conform(const Quadtree& tree, TransitionStyle style) {
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
 
-  Mesh mesh;
+  ConformingMesh out;
+  Mesh& mesh = out.mesh;
   mesh.xy.reserve(2 * keys.size());
   for (std::uint64_t key : keys)
     mesh.add_node(tree.lattice.to_x(compact_bits(key)), tree.lattice.to_y(compact_bits(key >> 1)));
@@ -84,7 +90,8 @@ Mesh conform(const Quadtree& tree, TransitionStyle style) {
       nodes[j] = static_cast<std::uint32_t>(std::lower_bound(keys.begin(), keys.end(), k[j]) - keys.begin());
     mesh.add_cell(nodes, nodes + n, tree.leaves[leaf].level, static_cast<std::uint32_t>(leaf));
   });
-  return mesh;
+  out.node_key = std::move(keys);
+  return out;
 }
 
 }  // namespace mixquad

@@ -15,7 +15,15 @@ namespace mixquad {
 // half) is finer. The tree must be balanced.
 std::vector<std::uint8_t> split_masks(const Quadtree& tree);
 
+struct ConformingMesh {
+  Mesh mesh;
+  std::vector<std::uint64_t> node_key;  // per node: Morton key of its lattice point
+};
+
 // The conforming mesh of a balanced tree.
-Mesh conform(const Quadtree& tree, TransitionStyle style);
+ConformingMesh conform(const Quadtree& tree, TransitionStyle style);
+
+// Lattice coordinates of a node key.
+void node_lattice_point(std::uint64_t key, std::uint32_t& x, std::uint32_t& y);
 
 }  // namespace mixquad

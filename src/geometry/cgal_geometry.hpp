@@ -30,10 +30,15 @@ class CgalGeometry final : public Geometry {
 
   Kernel kernel() const override { return kind_; }
   void segments_in_open_box(const Box& box, std::vector<std::uint32_t>& out) const override;
+  void segments_near_box(const Box& box, std::vector<std::uint32_t>& out) const override;
   void filter_segments_in_open_box(const Box& box, const std::uint32_t* first,
                                    const std::uint32_t* last,
                                    std::vector<std::uint32_t>& out) const override;
   bool contains(const Point2& p) const override;
+  bool on_boundary(const Point2& p) const override { return on_boundary(Point_2(p.x, p.y)); }
+  ClosestPoint closest_point(const Point2& p) const override;
+  bool meets_convex_polygon(const Point2* polygon, int n, const std::uint32_t* first,
+                            const std::uint32_t* last) const override;
 
  private:
   struct LoopNesting {
@@ -362,10 +367,16 @@ bool CgalGeometry<K>::segment_meets_open_box(std::uint32_t s, const Box& box) co
 }
 
 template <class K>
+void CgalGeometry<K>::segments_near_box(const Box& box, std::vector<std::uint32_t>& out) const {
+  const std::size_t first = out.size();
+  tree_.overlapping(CGAL::Bbox_2(box.xmin, box.ymin, box.xmax, box.ymax), out);
+  std::sort(out.begin() + first, out.end());
+}
+
+template <class K>
 void CgalGeometry<K>::segments_in_open_box(const Box& box, std::vector<std::uint32_t>& out) const {
   std::vector<std::uint32_t> candidates;
-  tree_.overlapping(CGAL::Bbox_2(box.xmin, box.ymin, box.xmax, box.ymax), candidates);
-  std::sort(candidates.begin(), candidates.end());
+  segments_near_box(box, candidates);
   filter_segments_in_open_box(box, candidates.data(), candidates.data() + candidates.size(), out);
 }
 
@@ -375,6 +386,48 @@ void CgalGeometry<K>::filter_segments_in_open_box(const Box& box, const std::uin
                                                   std::vector<std::uint32_t>& out) const {
   for (; first != last; ++first)
     if (segment_meets_open_box(*first, box)) out.push_back(*first);
+}
+
+template <class K>
+ClosestPoint CgalGeometry<K>::closest_point(const Point2& p) const {
+  const auto [point, segment] = tree_.closest_point(Point_2(p.x, p.y));
+  ClosestPoint c;
+  c.point = Point2{CGAL::to_double(point.x()), CGAL::to_double(point.y())};
+  c.segment = segment;
+  c.distance = std::hypot(c.point.x - p.x, c.point.y - p.y);
+  return c;
+}
+
+template <class K>
+bool CgalGeometry<K>::meets_convex_polygon(const Point2* polygon, int n, const std::uint32_t* first,
+                                           const std::uint32_t* last) const {
+  // Separating axes again: the polygon's edges and the segment's normal.
+  std::vector<Point_2> poly;
+  poly.reserve(n);
+  for (int i = 0; i < n; ++i) poly.emplace_back(polygon[i].x, polygon[i].y);
+  for (; first != last; ++first) {
+    const Point_2& a = pts_[*first];
+    const Point_2& b = pts_[next_[*first]];
+    for (int i = 0; i < n; ++i)
+      if (CGAL::orientation(poly[i], poly[(i + 1) % n], a) == CGAL::COLLINEAR &&
+          CGAL::collinear_are_strictly_ordered_along_line(poly[i], a, poly[(i + 1) % n]))
+        return true;
+    bool separated = false;
+    for (int i = 0; i < n && !separated; ++i) {
+      const Point_2& u = poly[i];
+      const Point_2& v = poly[(i + 1) % n];
+      separated = CGAL::orientation(u, v, a) != CGAL::LEFT_TURN && CGAL::orientation(u, v, b) != CGAL::LEFT_TURN;
+    }
+    if (separated) continue;
+    bool left = false, right = false;
+    for (const Point_2& c : poly) {
+      const CGAL::Orientation o = CGAL::orientation(a, b, c);
+      left = left || o == CGAL::LEFT_TURN;
+      right = right || o == CGAL::RIGHT_TURN;
+    }
+    if (left && right) return true;
+  }
+  return false;
 }
 
 template <class K>

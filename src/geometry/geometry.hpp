@@ -33,6 +33,12 @@ struct Boundary {
   std::uint32_t segment_end(std::uint32_t s) const { return next[s]; }
 };
 
+struct ClosestPoint {
+  Point2 point;
+  std::uint32_t segment = 0;
+  double distance = 0.0;
+};
+
 class Geometry {
  public:
   virtual ~Geometry() = default;
@@ -42,12 +48,25 @@ class Geometry {
 
   // Boundary segments that meet the open box, found with the AABB tree.
   virtual void segments_in_open_box(const Box& box, std::vector<std::uint32_t>& out) const = 0;
+  // Boundary segments whose bounding boxes meet the closed box (a superset of those that
+  // meet it), sorted.
+  virtual void segments_near_box(const Box& box, std::vector<std::uint32_t>& out) const = 0;
   // The candidates (sorted) that meet the open box, appended to out in the same order.
   virtual void filter_segments_in_open_box(const Box& box, const std::uint32_t* first,
                                            const std::uint32_t* last,
                                            std::vector<std::uint32_t>& out) const = 0;
   // Whether p lies in the domain; p must not lie on the boundary.
   virtual bool contains(const Point2& p) const = 0;
+  // Whether p lies exactly on a boundary segment.
+  virtual bool on_boundary(const Point2& p) const = 0;
+  // The boundary point nearest to p (AABB tree search; the point is constructed, so it is
+  // rounded with the inexact kernels).
+  virtual ClosestPoint closest_point(const Point2& p) const = 0;
+  // Whether any of the candidate segments meets the open interior of the convex polygon
+  // (counter-clockwise vertices), or has a vertex inside one of its edges (between the
+  // polygon's corners): anything but touching at the corners or running along whole edges.
+  virtual bool meets_convex_polygon(const Point2* polygon, int n, const std::uint32_t* first,
+                                    const std::uint32_t* last) const = 0;
 
  protected:
   Boundary boundary_;

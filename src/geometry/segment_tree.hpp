@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <iterator>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace mixquad {
@@ -34,6 +35,12 @@ class SegmentTree {
   void overlapping(const CGAL::Bbox_2& b, std::vector<std::uint32_t>& out) const {
     const typename K::Iso_cuboid_3 query(Point_3(b.xmin(), b.ymin(), -1), Point_3(b.xmax(), b.ymax(), 1));
     collect(query, out);
+  }
+
+  // The point of the segments nearest to p, and its segment.
+  std::pair<Point_2, std::uint32_t> closest_point(const Point_2& p) const {
+    const auto [point, id] = tree_->closest_point_and_primitive(lift(p));
+    return {Point_2(point.x(), point.y()), static_cast<std::uint32_t>(id - segments_.begin())};
   }
 
   // Segments that meet the closed ray from p towards +x.

@@ -1,19 +1,19 @@
 // The meshing pipeline: each stage is a function of the previous stage's data.
 //
-//   Domain -> root grid -> refine -> balance -> conform -> Mesh
-//
-// Boundary fitting (feature capture, projection, surface patterns) and smoothing take the
-// conforming mesh next; until they exist the mesh boundary is the quadrants' staircase.
+//   Domain -> root grid -> refine -> balance -> conform -> fit boundary -> Mesh
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 #include <string>
 
 #include "balance/balance.hpp"
+#include "boundary/boundary_fit.hpp"
 #include "conform/conform.hpp"
 #include "geometry/geometry.hpp"
 #include "mixquad/mixquad.hpp"
 #include "quadtree/subdivide.hpp"
 #include "refine/refine.hpp"
+#include "smooth/smooth.hpp"
 
 namespace mixquad {
 
@@ -76,6 +76,9 @@ class StageClock {
   std::chrono::steady_clock::time_point start_;
 };
 
+// Band triangle pairs become a quad only if every corner's scaled Jacobian reaches this.
+constexpr double kMinRecombinedQuadJacobian = 0.4;
+
 void check_level(const char* flag, int level) {
   if (level < 0 || level > kMaxRequestedLevel)
     throw std::invalid_argument(std::string(flag) + " level " + std::to_string(level) + " is outside 0.." +
@@ -103,12 +106,29 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
 
   Quadtree tree = make_root_grid(geometry);
   clock.lap("root grid");
-  refine(tree, geometry, RefinementRules{options.all_level, options.surface_level});
+  RefinementRules rules{options.all_level, options.surface_level, 0};
+  if (options.fit_boundary)
+    rules.boundary_level_cap =
+        std::min(kMaxDepth, std::max(options.all_level, options.surface_level) + options.boundary_extra_levels);
+  refine(tree, geometry, rules);
   clock.lap("refine");
   balance(tree, geometry);
   clock.lap("balance");
-  result.mesh = conform(tree, options.transitions);
+  ConformingMesh conforming = conform(tree, options.transitions);
   clock.lap("conform");
+  if (options.fit_boundary) {
+    FittedMesh fitted = fit_boundary(conforming, tree, geometry, BoundaryFitOptions{});
+    clock.lap("fit boundary");
+    // Smooth the band's triangles, pair them into quads, smooth again.
+    const int iterations = options.smooth ? options.smoothing_iterations : 0;
+    smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations);
+    recombine_band(fitted.mesh, kMinRecombinedQuadJacobian);
+    smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations);
+    clock.lap("smooth");
+    result.mesh = std::move(fitted.mesh);
+  } else {
+    result.mesh = std::move(conforming.mesh);
+  }
 
   result.stats.leaves = tree.size();
   result.stats.max_level = tree.max_level();

@@ -4,7 +4,35 @@
 
 namespace mixquad {
 
+bool boundary_is_complex(const Quadtree& tree, std::size_t leaf, const Boundary& boundary) {
+  const std::uint32_t* first = tree.seg_id.data() + tree.seg_offset[leaf];
+  const std::uint32_t* last = tree.seg_id.data() + tree.seg_offset[leaf + 1];
+  const Box box = tree.lattice.box(tree.leaves[leaf]);
+  int pieces = 0, features = 0;
+  for (const std::uint32_t* s = first; s != last; ++s) {
+    const std::uint32_t l = boundary.loop[*s];
+    const std::uint32_t prev = *s == boundary.loop_offset[l] ? boundary.loop_offset[l + 1] - 1 : *s - 1;
+    // A piece starts at every segment whose predecessor does not meet the leaf (the lists
+    // are sorted).
+    if (!std::binary_search(first, last, prev)) ++pieces;
+    const Point2& v = boundary.points[*s];
+    if (boundary.is_feature[*s] && v.x > box.xmin && v.x < box.xmax && v.y > box.ymin && v.y < box.ymax) ++features;
+    if (pieces > 1 || features > 1) return true;
+  }
+  return false;
+}
+
 namespace {
+
+int wanted_level(const Quadtree& tree, std::size_t i, const Geometry& geometry, const RefinementRules& rules) {
+  const Quadrant& q = tree.leaves[i];
+  if (q.location != Location::Crossing) return rules.all_level;
+  const int requested = std::max(rules.all_level, rules.surface_level);
+  if (q.level >= requested && q.level < rules.boundary_level_cap && boundary_is_complex(tree, i, geometry.boundary()))
+    return q.level + 1;
+  return requested;
+}
+
 // One pass: every leaf below its wanted level is replaced by its kept children. Children take
 // their parent's place, so the leaf array stays in Morton order.
 std::size_t refine_pass(Quadtree& tree, const Geometry& geometry, const RefinementRules& rules) {
@@ -16,7 +44,7 @@ std::size_t refine_pass(Quadtree& tree, const Geometry& geometry, const Refineme
   for (std::size_t i = 0; i < tree.size(); ++i) {
     const Quadrant& q = tree.leaves[i];
     const std::uint32_t* segs = tree.seg_id.data();
-    if (rules.wanted_level(q) <= q.level) {
+    if (wanted_level(tree, i, geometry, rules) <= q.level) {
       out.push(q, segs + tree.seg_offset[i], segs + tree.seg_offset[i + 1]);
       continue;
     }
@@ -30,6 +58,7 @@ std::size_t refine_pass(Quadtree& tree, const Geometry& geometry, const Refineme
   tree = std::move(out);
   return splits;
 }
+
 }  // namespace
 
 RefineStats refine(Quadtree& tree, const Geometry& geometry, const RefinementRules& rules) {

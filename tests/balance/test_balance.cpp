@@ -47,7 +47,7 @@ TEST_P(BalanceCase, MatchesBruteForceAndIsIdempotent) {
   EXPECT_EQ(balance(t, *g), 0u);
   EXPECT_EQ(t.size(), leaves);
   for (TransitionStyle style : {TransitionStyle::Reference, TransitionStyle::QuadRich}) {
-    const MeshCheckReport r = check_mesh(conform(t, style));
+    const MeshCheckReport r = check_mesh(conform(t, style).mesh);
     EXPECT_TRUE(r.valid()) << r.problems();
     EXPECT_EQ(r.nonconvex, 0u);
   }

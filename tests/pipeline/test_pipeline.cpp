@@ -44,7 +44,7 @@ void expect_conforming_and_balanced(const std::string& file, int all, int surfac
     else EXPECT_GE(q.level, all);
     EXPECT_NE(q.location, Location::Outside);
   }
-  const Mesh mesh = conform(t, style);
+  const Mesh mesh = conform(t, style).mesh;
   const MeshCheckReport r = check_mesh(mesh);
   EXPECT_TRUE(r.valid()) << r.problems();
   EXPECT_EQ(r.nonconvex, 0u);

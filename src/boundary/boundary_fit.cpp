@@ -1,0 +1,455 @@
+#include "boundary/boundary_fit.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+#include "boundary/recombine.hpp"
+#include "geometry/constrained_triangulation.hpp"
+
+namespace mixquad {
+
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+constexpr double kFar = std::numeric_limits<double>::infinity();
+
+enum class NodeStatus : std::uint8_t { Inside, Outside, OnBoundary };
+
+struct NodeInfo {
+  NodeStatus status = NodeStatus::Inside;
+  double distance = kFar;  // to the boundary; kFar where the node is known to be far
+  ClosestPoint nearest;    // valid when distance is finite
+};
+
+double leaf_side(const Quadtree& tree, std::uint32_t leaf) {
+  return std::ldexp(tree.lattice.root_size, -tree.leaves[leaf].level);
+}
+
+Point2 node_point(const Mesh& m, std::uint32_t n) { return Point2{m.xy[2 * n], m.xy[2 * n + 1]}; }
+
+double distance(const Point2& a, const Point2& b) { return std::hypot(b.x - a.x, b.y - a.y); }
+
+// The side of the smallest leaf around p (p lies on the closure of at least one leaf).
+double local_cell_size(const Quadtree& tree, const Point2& p) {
+  const double u = tree.lattice.unit();
+  const auto lx = static_cast<std::int64_t>(std::floor((p.x - tree.lattice.origin_x) / u));
+  const auto ly = static_cast<std::int64_t>(std::floor((p.y - tree.lattice.origin_y) / u));
+  double h = kFar;
+  for (int k = 0; k < 4; ++k) {
+    const std::int64_t leaf = tree.find_leaf(lx - (k & 1), ly - (k >> 1));
+    if (leaf >= 0) h = std::min(h, leaf_side(tree, static_cast<std::uint32_t>(leaf)));
+  }
+  return std::isfinite(h) ? h : std::ldexp(tree.lattice.root_size, -tree.max_level());
+}
+
+// A node whose four surrounding lattice cells lie in leaves the boundary does not cross is
+// inside the domain, at least half a cell from the boundary (balanced neighbours are at least
+// half as large). Every other node is located exactly.
+std::vector<NodeInfo> classify_nodes(const ConformingMesh& cm, const Quadtree& tree, const Geometry& g) {
+  std::vector<NodeInfo> info(cm.mesh.num_nodes());
+  for (std::size_t n = 0; n < info.size(); ++n) {
+    std::uint32_t x, y;
+    node_lattice_point(cm.node_key[n], x, y);
+    bool simple = true;
+    for (int k = 0; k < 4 && simple; ++k) {
+      const std::int64_t leaf = tree.find_leaf(std::int64_t{x} - (k & 1), std::int64_t{y} - (k >> 1));
+      simple = leaf >= 0 && tree.leaves[leaf].location != Location::Crossing;
+    }
+    if (simple) continue;
+    const Point2 p = node_point(cm.mesh, static_cast<std::uint32_t>(n));
+    NodeInfo& i = info[n];
+    if (g.on_boundary(p)) {
+      i.status = NodeStatus::OnBoundary;
+      i.nearest = g.closest_point(p);
+      i.distance = 0;
+    } else if (g.contains(p)) {
+      i.nearest = g.closest_point(p);
+      i.distance = i.nearest.distance;
+    } else {
+      i.status = NodeStatus::Outside;
+    }
+  }
+  return info;
+}
+
+bool is_core_cell(const Mesh& m, std::size_t c, const Quadtree& tree, const Geometry& g,
+                  const std::vector<NodeInfo>& nodes, double margin) {
+  const std::uint32_t leaf = m.cell_leaf[c];
+  const double keep = margin * leaf_side(tree, leaf);
+  const std::uint32_t* n = m.cell_begin(c);
+  const int size = static_cast<int>(m.cell_size(c));
+  bool any_inside = false, all_far = true;
+  for (int k = 0; k < size; ++k) {
+    const NodeInfo& i = nodes[n[k]];
+    if (i.status == NodeStatus::Outside) return false;
+    if (i.status == NodeStatus::Inside) {
+      if (i.distance < keep) return false;
+      any_inside = true;
+    }
+    all_far = all_far && std::isinf(i.distance);
+  }
+  // Far nodes are surrounded by uncrossed leaves: nothing of the boundary can reach the cell.
+  if (all_far) return true;
+  Point2 poly[4];
+  Box box{kFar, kFar, -kFar, -kFar};
+  Point2 centroid{0, 0};
+  for (int k = 0; k < size; ++k) {
+    poly[k] = node_point(m, n[k]);
+    box = Box{std::min(box.xmin, poly[k].x), std::min(box.ymin, poly[k].y), std::max(box.xmax, poly[k].x),
+              std::max(box.ymax, poly[k].y)};
+    centroid.x += poly[k].x / size;
+    centroid.y += poly[k].y / size;
+  }
+  std::vector<std::uint32_t> near;
+  g.segments_near_box(box, near);
+  if (g.meets_convex_polygon(poly, size, near.data(), near.data() + near.size())) return false;
+  // Untouched, so wholly inside or wholly outside; with every node on the boundary, ask.
+  return any_inside || g.contains(centroid);
+}
+
+// Edges of exactly one core cell, directed as in that cell (the core on their left).
+std::vector<std::array<std::uint32_t, 2>> core_boundary_edges(const Mesh& m, const std::vector<char>& core) {
+  std::vector<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t>> edges;  // lo, hi, from, to
+  for (std::size_t c = 0; c < m.num_cells(); ++c) {
+    if (!core[c]) continue;
+    const std::uint32_t* n = m.cell_begin(c);
+    const std::size_t k = m.cell_size(c);
+    for (std::size_t i = 0; i < k; ++i) {
+      const std::uint32_t a = n[i], b = n[(i + 1) % k];
+      edges.emplace_back(std::min(a, b), std::max(a, b), a, b);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::array<std::uint32_t, 2>> out;
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i + 1;
+    while (j < edges.size() && std::get<0>(edges[j]) == std::get<0>(edges[i]) &&
+           std::get<1>(edges[j]) == std::get<1>(edges[i]))
+      ++j;
+    if (j == i + 1) out.push_back({std::get<2>(edges[i]), std::get<3>(edges[i])});
+    i = j;
+  }
+  return out;
+}
+
+// The band's planar straight-line graph. Points 0..nb-1 are the boundary vertices.
+struct BandGraph {
+  std::vector<TriangulationPoint> points;
+  std::vector<std::uint32_t> mesh_node;  // per point: the conforming mesh node it is, or kNone
+  std::vector<NodeMotion> motion;        // per point
+  std::vector<std::array<std::uint32_t, 2>> constraints;
+  std::size_t projected = 0;
+};
+
+// A point the band puts on a boundary segment: a core node lying on it, or the projection of a
+// core node.
+struct ChainPoint {
+  std::uint32_t segment;
+  double t;       // position along the segment, 0..1
+  Point2 p;
+  double snap;    // a projection this close to another chain point is dropped
+  std::uint32_t id;  // the graph point of a core node; kNone for a projection
+  bool operator<(const ChainPoint& o) const { return std::tie(segment, t) < std::tie(o.segment, o.t); }
+};
+
+class BandBuilder {
+ public:
+  BandBuilder(const Mesh& m, const Quadtree& tree, const Geometry& g, std::vector<NodeInfo>& nodes,
+              const std::vector<char>& core, const BoundaryFitOptions& options)
+      : m_(m), tree_(tree), g_(g), nodes_(nodes), core_(core), options_(options), b_(g.boundary()) {}
+
+  BandGraph build() {
+    BandGraph graph;
+    for (const Point2& p : b_.points) graph.points.push_back(TriangulationPoint{p});
+    graph.mesh_node.assign(b_.points.size(), kNone);
+    graph.motion.assign(b_.points.size(), NodeMotion{NodeMotion::Kind::Fixed, 0});
+    const std::vector<std::array<std::uint32_t, 2>> core_edges = core_boundary_edges(m_, core_);
+    const std::vector<double> node_size = core_node_sizes();
+    std::vector<std::uint32_t> point_of_node(m_.num_nodes(), kNone);
+    std::vector<ChainPoint> chain_points;
+    for (const auto& e : core_edges)
+      for (std::uint32_t n : e) {
+        if (point_of_node[n] != kNone) continue;
+        point_of_node[n] = add_core_node(graph, n);
+        if (nodes_[n].status == NodeStatus::Inside) {
+          chain_points.push_back(on_segment(nodes_nearest(n), node_size[n], kNone));
+        } else if (point_of_node[n] >= b_.points.size()) {
+          chain_points.push_back(on_segment(nodes_[n].nearest, 0.0, point_of_node[n]));
+        }
+      }
+    for (const auto& e : core_edges) {
+      graph.constraints.push_back({point_of_node[e[0]], point_of_node[e[1]]});
+      core_pairs_.push_back({std::min(point_of_node[e[0]], point_of_node[e[1]]),
+                             std::max(point_of_node[e[0]], point_of_node[e[1]])});
+    }
+    std::sort(core_pairs_.begin(), core_pairs_.end());
+    add_boundary_chains(graph, std::move(chain_points));
+    return graph;
+  }
+
+ private:
+  // Per node: the smallest cell side among its core cells.
+  std::vector<double> core_node_sizes() const {
+    std::vector<double> size(m_.num_nodes(), kFar);
+    for (std::size_t c = 0; c < m_.num_cells(); ++c) {
+      if (!core_[c]) continue;
+      const double h = leaf_side(tree_, m_.cell_leaf[c]);
+      for (std::size_t k = 0; k < m_.cell_size(c); ++k) size[m_.cell_begin(c)[k]] = std::min(size[m_.cell_begin(c)[k]], h);
+    }
+    return size;
+  }
+
+  std::uint32_t add_core_node(BandGraph& graph, std::uint32_t n) {
+    const Point2 p = node_point(m_, n);
+    NodeMotion motion{NodeMotion::Kind::Free, 0};
+    if (nodes_[n].status == NodeStatus::OnBoundary) {
+      // A core node on an input vertex is that vertex; elsewhere it slides on its segment.
+      const std::uint32_t s = nodes_[n].nearest.segment;
+      for (std::uint32_t v : {s, b_.next[s]})
+        if (b_.points[v].x == p.x && b_.points[v].y == p.y) {
+          graph.mesh_node[v] = n;
+          return v;
+        }
+      motion = NodeMotion{NodeMotion::Kind::Sliding, s};
+    }
+    graph.points.push_back(TriangulationPoint{p});
+    graph.mesh_node.push_back(n);
+    graph.motion.push_back(motion);
+    return static_cast<std::uint32_t>(graph.points.size() - 1);
+  }
+
+  const ClosestPoint& nodes_nearest(std::uint32_t n) {
+    NodeInfo& i = nodes_[n];
+    if (!std::isfinite(i.distance)) {
+      i.nearest = g_.closest_point(node_point(m_, n));
+      i.distance = i.nearest.distance;
+    }
+    return i.nearest;
+  }
+
+  ChainPoint on_segment(const ClosestPoint& c, double h, std::uint32_t id) const {
+    const Point2& a = b_.points[c.segment];
+    const Point2& b = b_.points[b_.next[c.segment]];
+    const double t = distance(c.point, a) / distance(a, b);
+    return ChainPoint{c.segment, t, c.point, options_.snap_fraction * h, id};
+  }
+
+  bool joined_by_core_edge(std::uint32_t a, std::uint32_t b) const {
+    return std::binary_search(core_pairs_.begin(), core_pairs_.end(), std::array<std::uint32_t, 2>{std::min(a, b), std::max(a, b)});
+  }
+
+  struct ChainEntry {
+    std::uint32_t id;  // graph point, kNone for a projection not yet added
+    double t;          // along the segment
+    Point2 p;
+  };
+
+  // The points of one segment's chain: its ends, the core nodes on it, and the projections that
+  // are not too close to any of those or to each other.
+  std::vector<ChainEntry> chain_of(std::uint32_t s, const ChainPoint* first, const ChainPoint* last) const {
+    std::vector<ChainEntry> chain{{s, 0.0, b_.points[s]}};
+    const Point2& end = b_.points[b_.next[s]];
+    for (const ChainPoint* cp = first; cp != last; ++cp) {
+      if (cp->id != kNone) {
+        chain.push_back({cp->id, cp->t, cp->p});
+        continue;
+      }
+      bool crowded = distance(cp->p, chain.back().p) < cp->snap || distance(cp->p, end) < cp->snap;
+      for (const ChainPoint* other = first; other != last && !crowded; ++other)
+        crowded = other->id != kNone && distance(cp->p, other->p) < cp->snap;
+      if (!crowded) chain.push_back({kNone, cp->t, cp->p});
+    }
+    chain.push_back({b_.next[s], 1.0, end});
+    return chain;
+  }
+
+  // Each boundary segment becomes a chain through its chain points, with extra points wherever
+  // a piece is longer than the cells beside it (so band triangles across thin parts stay well
+  // shaped) - except along core edges lying on the boundary, which are already edges.
+  void add_boundary_chains(BandGraph& graph, std::vector<ChainPoint> points) {
+    std::sort(points.begin(), points.end());
+    std::size_t k = 0;
+    for (std::uint32_t s = 0; s < b_.points.size(); ++s) {
+      std::size_t end = k;
+      while (end < points.size() && points[end].segment == s) ++end;
+      const std::vector<ChainEntry> chain = chain_of(s, points.data() + k, points.data() + end);
+      k = end;
+      std::uint32_t last = s;
+      for (std::size_t i = 1; i < chain.size(); ++i) {
+        const ChainEntry &p = chain[i - 1], &q = chain[i];
+        if (!(p.id != kNone && q.id != kNone && joined_by_core_edge(p.id, q.id))) {
+          const Point2 mid{0.5 * (p.p.x + q.p.x), 0.5 * (p.p.y + q.p.y)};
+          const int pieces = static_cast<int>(std::ceil(distance(p.p, q.p) / local_cell_size(tree_, mid)));
+          for (int j = 1; j < pieces; ++j) last = add_chain_point(graph, s, last, p.t + (q.t - p.t) * j / pieces);
+        }
+        const std::uint32_t id = q.id != kNone ? q.id : add_chain_point(graph, s, last, q.t);
+        if (q.id != kNone) graph.constraints.push_back({last, id});
+        last = id;
+      }
+    }
+  }
+
+  // A new point on segment s at parameter t, chained after `last`.
+  std::uint32_t add_chain_point(BandGraph& graph, std::uint32_t s, std::uint32_t last, double t) {
+    const Point2& a = b_.points[s];
+    const Point2& b = b_.points[b_.next[s]];
+    graph.points.push_back(TriangulationPoint{Point2{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}, s, b_.next[s], t});
+    graph.mesh_node.push_back(kNone);
+    graph.motion.push_back(NodeMotion{NodeMotion::Kind::Sliding, s});
+    const auto id = static_cast<std::uint32_t>(graph.points.size() - 1);
+    graph.constraints.push_back({last, id});
+    ++graph.projected;
+    return id;
+  }
+
+  const Mesh& m_;
+  const Quadtree& tree_;
+  const Geometry& g_;
+  std::vector<NodeInfo>& nodes_;
+  const std::vector<char>& core_;
+  const BoundaryFitOptions& options_;
+  const Boundary& b_;
+  std::vector<std::array<std::uint32_t, 2>> core_pairs_;  // core boundary edges as sorted point pairs
+};
+
+// The core cell containing p, or kNone.
+std::uint32_t core_cell_at(const Mesh& m, const Quadtree& tree, const std::vector<char>& core, const Point2& p) {
+  const double u = tree.lattice.unit();
+  const auto lx = static_cast<std::int64_t>(std::floor((p.x - tree.lattice.origin_x) / u));
+  const auto ly = static_cast<std::int64_t>(std::floor((p.y - tree.lattice.origin_y) / u));
+  const std::int64_t leaf = tree.find_leaf(lx, ly);
+  if (leaf < 0) return kNone;
+  auto first = std::lower_bound(m.cell_leaf.begin(), m.cell_leaf.end(), static_cast<std::uint32_t>(leaf));
+  for (auto it = first; it != m.cell_leaf.end() && *it == leaf; ++it) {
+    const std::size_t c = it - m.cell_leaf.begin();
+    const std::uint32_t* n = m.cell_begin(c);
+    const std::size_t k = m.cell_size(c);
+    bool inside = true;
+    for (std::size_t i = 0; i < k && inside; ++i) {
+      const double* a = &m.xy[2 * n[i]];
+      const double* b = &m.xy[2 * n[(i + 1) % k]];
+      inside = (b[0] - a[0]) * (p.y - a[1]) - (b[1] - a[1]) * (p.x - a[0]) >= 0;
+    }
+    if (inside) return core[c] ? static_cast<std::uint32_t>(c) : kNone;
+  }
+  return kNone;
+}
+
+// Which triangulation regions are band: decided once per region, at the centroid of its
+// largest triangle.
+std::vector<char> band_regions(const TriangulationResult& tri, const Mesh& m, const Quadtree& tree,
+                               const std::vector<char>& core, const Geometry& g) {
+  std::vector<double> best_area(tri.num_regions, -1.0);
+  std::vector<std::uint32_t> best(tri.num_regions, 0);
+  for (std::uint32_t t = 0; t < tri.triangles.size(); ++t) {
+    const Point2 &a = tri.points[tri.triangles[t][0]], &b = tri.points[tri.triangles[t][1]],
+                 &c = tri.points[tri.triangles[t][2]];
+    const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    if (area > best_area[tri.region[t]]) {
+      best_area[tri.region[t]] = area;
+      best[tri.region[t]] = t;
+    }
+  }
+  std::vector<char> band(tri.num_regions, 0);
+  for (std::uint32_t r = 0; r < tri.num_regions; ++r) {
+    const auto& t = tri.triangles[best[r]];
+    const Point2 centroid{(tri.points[t[0]].x + tri.points[t[1]].x + tri.points[t[2]].x) / 3,
+                          (tri.points[t[0]].y + tri.points[t[1]].y + tri.points[t[2]].y) / 3};
+    band[r] = g.contains(centroid) && core_cell_at(m, tree, core, centroid) == kNone;
+  }
+  return band;
+}
+
+// The output node of triangulation point p: a core node keeps its node; a new point gets one.
+template <class MapNode>
+std::uint32_t band_point_node(const BandGraph& band, const TriangulationResult& tri, std::uint32_t p, Mesh& out,
+                              std::vector<NodeMotion>& motion, MapNode& map_node) {
+  if (p < band.mesh_node.size() && band.mesh_node[p] != kNone) return map_node(band.mesh_node[p], band.motion[p]);
+  const std::uint32_t id = out.add_node(tri.points[p].x, tri.points[p].y);
+  // Points the triangulation made itself (overlapping constraints) stay where they are.
+  motion.push_back(p < band.motion.size() ? band.motion[p] : NodeMotion{NodeMotion::Kind::Fixed, 0});
+  return id;
+}
+
+// A band cell's level is that of the finest leaf around its first corner.
+std::uint8_t band_cell_level(const Quadtree& tree, const TriangulationResult& tri, std::size_t t) {
+  const double h = local_cell_size(tree, tri.points[tri.triangles[t][0]]);
+  return static_cast<std::uint8_t>(std::lround(std::log2(tree.lattice.root_size / h)));
+}
+
+}  // namespace
+
+FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, const Geometry& geometry,
+                        const BoundaryFitOptions& options) {
+  const Mesh& m = conforming.mesh;
+  std::vector<NodeInfo> nodes = classify_nodes(conforming, tree, geometry);
+  std::vector<char> core(m.num_cells());
+  for (std::size_t c = 0; c < m.num_cells(); ++c) core[c] = is_core_cell(m, c, tree, geometry, nodes, options.core_margin);
+
+  const BandGraph band = BandBuilder(m, tree, geometry, nodes, core, options).build();
+  const TriangulationResult tri = constrained_triangulation(band.points, band.constraints);
+  const std::vector<char> is_band = band_regions(tri, m, tree, core, geometry);
+
+  // The fitted mesh: core cells with their nodes renumbered, then the band's triangles.
+  FittedMesh fitted;
+  Mesh& out = fitted.mesh;
+  std::vector<std::uint32_t> new_id(m.num_nodes(), kNone);
+  auto map_node = [&](std::uint32_t n, NodeMotion motion) {
+    if (new_id[n] == kNone) {
+      new_id[n] = out.add_node(m.xy[2 * n], m.xy[2 * n + 1]);
+      fitted.motion.push_back(motion);
+    }
+    return new_id[n];
+  };
+  for (std::size_t c = 0; c < m.num_cells(); ++c) {
+    if (!core[c]) continue;
+    std::uint32_t ids[4];
+    for (std::size_t k = 0; k < m.cell_size(c); ++k) ids[k] = map_node(m.cell_begin(c)[k], NodeMotion{NodeMotion::Kind::Free, 0});
+    out.add_cell(ids, ids + m.cell_size(c), m.cell_level[c], m.cell_leaf[c]);
+    ++fitted.core_cells;
+  }
+  std::vector<std::uint32_t> point_id(tri.points.size(), kNone);
+  for (std::size_t t = 0; t < tri.triangles.size(); ++t) {
+    if (!is_band[tri.region[t]]) continue;
+    std::uint32_t ids[3];
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t p = tri.triangles[t][k];
+      if (point_id[p] == kNone) point_id[p] = band_point_node(band, tri, p, out, fitted.motion, map_node);
+      ids[k] = point_id[p];
+    }
+    out.add_cell(ids, ids + 3, band_cell_level(tree, tri, t), kNoLeaf);
+  }
+  // A core node on the boundary may slide: the core cells registered it as free.
+  for (std::size_t p = 0; p < band.mesh_node.size(); ++p)
+    if (band.mesh_node[p] != kNone && new_id[band.mesh_node[p]] != kNone) fitted.motion[new_id[band.mesh_node[p]]] = band.motion[p];
+  fitted.boundary_points_added = band.projected;
+  return fitted;
+}
+
+std::size_t recombine_band(Mesh& mesh, double min_quad_jacobian) {
+  Mesh out;
+  out.xy = mesh.xy;
+  std::vector<std::array<std::uint32_t, 3>> band;
+  std::vector<std::uint8_t> band_level;
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    const std::uint32_t* n = mesh.cell_begin(c);
+    if (mesh.cell_leaf[c] == kNoLeaf && mesh.cell_size(c) == 3) {
+      band.push_back({n[0], n[1], n[2]});
+      band_level.push_back(mesh.cell_level[c]);
+    } else {
+      out.add_cell(n, n + mesh.cell_size(c), mesh.cell_level[c], mesh.cell_leaf[c]);
+    }
+  }
+  PolygonList cells;
+  recombine_triangles(mesh.xy, band, min_quad_jacobian, cells);
+  const std::uint8_t level = band_level.empty() ? 0 : *std::max_element(band_level.begin(), band_level.end());
+  for (std::size_t c = 0; c < cells.size(); ++c)
+    out.add_cell(cells.node.begin() + cells.offset[c], cells.node.begin() + cells.offset[c + 1], level, kNoLeaf);
+  mesh = std::move(out);
+  return cells.node.size() - 3 * cells.size();
+}
+
+}  // namespace mixquad

@@ -1,0 +1,82 @@
+#include "boundary/recombine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+namespace mixquad {
+
+double worst_corner_jacobian(const std::vector<double>& xy, const std::uint32_t* nodes, int n) {
+  double worst = 1.0;
+  for (int i = 0; i < n; ++i) {
+    const double* o = &xy[2 * nodes[i]];
+    const double* a = &xy[2 * nodes[(i + 1) % n]];
+    const double* b = &xy[2 * nodes[(i + n - 1) % n]];
+    const double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
+    const double len = std::sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
+    worst = std::min(worst, len > 0 ? (ux * vy - uy * vx) / len : -1.0);
+  }
+  return worst;
+}
+
+namespace {
+
+struct HalfEdge {
+  std::uint32_t lo, hi;      // the edge's nodes, sorted
+  std::uint32_t triangle;
+  std::uint8_t corner;       // the edge runs from corner to corner+1
+  bool operator<(const HalfEdge& o) const { return std::tie(lo, hi, triangle) < std::tie(o.lo, o.hi, o.triangle); }
+};
+
+struct Candidate {
+  double score;
+  std::uint32_t t1, t2;
+  std::array<std::uint32_t, 4> quad;
+};
+
+std::vector<Candidate> candidates(const std::vector<double>& xy, const std::vector<std::array<std::uint32_t, 3>>& tris,
+                                  double min_jacobian) {
+  std::vector<HalfEdge> edges;
+  edges.reserve(3 * tris.size());
+  for (std::uint32_t t = 0; t < tris.size(); ++t)
+    for (std::uint8_t k = 0; k < 3; ++k) {
+      const std::uint32_t a = tris[t][k], b = tris[t][(k + 1) % 3];
+      edges.push_back(HalfEdge{std::min(a, b), std::max(a, b), t, k});
+    }
+  std::sort(edges.begin(), edges.end());
+  std::vector<Candidate> out;
+  for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
+    const HalfEdge& e = edges[i];
+    const HalfEdge& f = edges[i + 1];
+    if (e.lo != f.lo || e.hi != f.hi) continue;
+    // Triangle e is (a, b, c) with the shared edge a-b; triangle f holds b-a and its apex d.
+    const auto& te = tris[e.triangle];
+    const std::uint32_t a = te[e.corner], b = te[(e.corner + 1) % 3], c = te[(e.corner + 2) % 3];
+    const std::uint32_t d = tris[f.triangle][(f.corner + 2) % 3];
+    const std::array<std::uint32_t, 4> quad{a, d, b, c};
+    const double score = worst_corner_jacobian(xy, quad.data(), 4);
+    if (score >= min_jacobian) out.push_back(Candidate{score, e.triangle, f.triangle, quad});
+  }
+  std::sort(out.begin(), out.end(), [](const Candidate& x, const Candidate& y) { return x.score > y.score; });
+  return out;
+}
+
+}  // namespace
+
+void recombine_triangles(const std::vector<double>& xy, const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                         double min_jacobian, PolygonList& out) {
+  std::vector<char> used(triangles.size(), 0);
+  for (const Candidate& c : candidates(xy, triangles, min_jacobian)) {
+    if (used[c.t1] || used[c.t2]) continue;
+    used[c.t1] = used[c.t2] = 1;
+    out.node.insert(out.node.end(), c.quad.begin(), c.quad.end());
+    out.offset.push_back(static_cast<std::uint32_t>(out.node.size()));
+  }
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    if (used[t]) continue;
+    out.node.insert(out.node.end(), triangles[t].begin(), triangles[t].end());
+    out.offset.push_back(static_cast<std::uint32_t>(out.node.size()));
+  }
+}
+
+}  // namespace mixquad

@@ -1,0 +1,26 @@
+// Recombination: pairs of triangles sharing an edge become convex quads, best pairs first.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace mixquad {
+
+struct PolygonList {
+  std::vector<std::uint32_t> offset{0};
+  std::vector<std::uint32_t> node;  // counter-clockwise
+  std::size_t size() const { return offset.size() - 1; }
+};
+
+// Node i of the triangles is at xy[2i], xy[2i+1]. A pair is merged when the quad's worst
+// corner scaled Jacobian (sine of the corner angle) is at least min_jacobian; each triangle
+// joins at most one quad. Appends quads and the remaining triangles to out.
+void recombine_triangles(const std::vector<double>& xy, const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                         double min_jacobian, PolygonList& out);
+
+// Worst corner scaled Jacobian of a polygon (counter-clockwise nodes): the smallest sine of its
+// corner angles, negative at a reflex corner.
+double worst_corner_jacobian(const std::vector<double>& xy, const std::uint32_t* nodes, int n);
+
+}  // namespace mixquad

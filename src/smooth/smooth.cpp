@@ -1,0 +1,116 @@
+#include "smooth/smooth.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mixquad/quality.hpp"
+
+namespace mixquad {
+
+double cell_quality(const Mesh& mesh, std::size_t cell) { return cell_scaled_jacobian(mesh, cell); }
+
+namespace {
+
+struct NodeCells {
+  std::vector<std::uint32_t> offset, cell;
+};
+
+NodeCells node_cells(const Mesh& m) {
+  NodeCells nc;
+  nc.offset.assign(m.num_nodes() + 1, 0);
+  for (std::uint32_t n : m.cell_node) ++nc.offset[n + 1];
+  for (std::size_t i = 1; i < nc.offset.size(); ++i) nc.offset[i] += nc.offset[i - 1];
+  nc.cell.resize(m.cell_node.size());
+  std::vector<std::uint32_t> fill(nc.offset.begin(), nc.offset.end() - 1);
+  for (std::size_t c = 0; c < m.num_cells(); ++c)
+    for (std::size_t k = 0; k < m.cell_size(c); ++k) nc.cell[fill[m.cell_begin(c)[k]]++] = static_cast<std::uint32_t>(c);
+  return nc;
+}
+
+double worst_around(const Mesh& m, const NodeCells& nc, std::uint32_t n) {
+  double w = 1.0;
+  for (std::uint32_t i = nc.offset[n]; i < nc.offset[n + 1]; ++i) w = std::min(w, cell_quality(m, nc.cell[i]));
+  return w;
+}
+
+// The average of the centroids of the cells around n.
+Point2 target(const Mesh& m, const NodeCells& nc, std::uint32_t n) {
+  Point2 t{0, 0};
+  const std::uint32_t count = nc.offset[n + 1] - nc.offset[n];
+  for (std::uint32_t i = nc.offset[n]; i < nc.offset[n + 1]; ++i) {
+    const std::size_t c = nc.cell[i];
+    const std::size_t k = m.cell_size(c);
+    for (std::size_t j = 0; j < k; ++j) {
+      t.x += m.xy[2 * m.cell_begin(c)[j]] / double(k * count);
+      t.y += m.xy[2 * m.cell_begin(c)[j] + 1] / double(k * count);
+    }
+  }
+  return t;
+}
+
+// The point of segment s nearest to p, kept strictly inside the segment.
+Point2 onto_segment(const Boundary& b, std::uint32_t s, const Point2& p) {
+  const Point2& a = b.points[s];
+  const Point2& e = b.points[b.next[s]];
+  const double dx = e.x - a.x, dy = e.y - a.y;
+  const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 1e-3, 1.0 - 1e-3);
+  return Point2{a.x + t * dx, a.y + t * dy};
+}
+
+}  // namespace
+
+std::vector<char> nodes_near_band(const Mesh& mesh, int rings) {
+  std::vector<char> active(mesh.num_nodes(), 0);
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c)
+    if (mesh.cell_leaf[c] == kNoLeaf)
+      for (std::size_t k = 0; k < mesh.cell_size(c); ++k) active[mesh.cell_begin(c)[k]] = 1;
+  for (int r = 0; r < rings; ++r) {
+    std::vector<char> grown = active;
+    for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+      const std::uint32_t* n = mesh.cell_begin(c);
+      const std::size_t k = mesh.cell_size(c);
+      if (std::any_of(n, n + k, [&](std::uint32_t v) { return active[v] != 0; }))
+        for (std::size_t i = 0; i < k; ++i) grown[n[i]] = 1;
+    }
+    active = std::move(grown);
+  }
+  return active;
+}
+
+SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeMotion>& motion,
+                   const std::vector<char>& active, int iterations) {
+  const NodeCells nc = node_cells(mesh);
+  SmoothStats stats;
+  stats.worst_before = 1.0;
+  for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n)
+    if (active[n]) stats.worst_before = std::min(stats.worst_before, worst_around(mesh, nc, n));
+  for (int it = 0; it < iterations; ++it) {
+    std::size_t moved = 0;
+    for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n) {
+      if (!active[n] || motion[n].kind == NodeMotion::Kind::Fixed) continue;
+      const Point2 old{mesh.xy[2 * n], mesh.xy[2 * n + 1]};
+      const double before = worst_around(mesh, nc, n);
+      const Point2 goal = target(mesh, nc, n);
+      for (double step : {1.0, 0.5, 0.25}) {
+        Point2 p{old.x + step * (goal.x - old.x), old.y + step * (goal.y - old.y)};
+        if (motion[n].kind == NodeMotion::Kind::Sliding) p = onto_segment(boundary, motion[n].segment, p);
+        mesh.xy[2 * n] = p.x;
+        mesh.xy[2 * n + 1] = p.y;
+        if (worst_around(mesh, nc, n) > before + 1e-12) {
+          ++moved;
+          break;
+        }
+        mesh.xy[2 * n] = old.x;
+        mesh.xy[2 * n + 1] = old.y;
+      }
+    }
+    stats.moves += moved;
+    if (moved == 0) break;
+  }
+  stats.worst_after = 1.0;
+  for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n)
+    if (active[n]) stats.worst_after = std::min(stats.worst_after, worst_around(mesh, nc, n));
+  return stats;
+}
+
+}  // namespace mixquad

@@ -1,0 +1,38 @@
+// Constrained smoothing: nodes move towards the centroid of the cells around them; boundary
+// nodes slide on their input segment; input vertices (and so every sharp feature) stay fixed.
+// A move is kept only if the worst cell around the node gets better, so smoothing never
+// inverts a cell and never lowers the mesh's worst quality.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "geometry/geometry.hpp"
+#include "mixquad/mesh.hpp"
+
+namespace mixquad {
+
+struct NodeMotion {
+  enum class Kind : std::uint8_t { Fixed, Free, Sliding };
+  Kind kind = Kind::Fixed;
+  std::uint32_t segment = 0;  // for Sliding: the boundary segment the node stays on
+};
+
+struct SmoothStats {
+  std::size_t moves = 0;
+  double worst_before = 0;  // worst cell quality among the smoothed nodes' cells
+  double worst_after = 0;
+};
+
+// The quality smoothing improves: the cell's worst corner scaled Jacobian (1 for squares and
+// equilateral triangles, <= 0 when inverted).
+double cell_quality(const Mesh& mesh, std::size_t cell);
+
+// The nodes of the band's cells (cell_leaf kNoLeaf) and of the cells `rings` layers around them.
+std::vector<char> nodes_near_band(const Mesh& mesh, int rings);
+
+// Smooths the nodes with active[n] set, `iterations` sweeps.
+SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeMotion>& motion,
+                   const std::vector<char>& active, int iterations);
+
+}  // namespace mixquad

@@ -144,17 +144,22 @@ struct BandGraph {
   std::size_t projected = 0;
 };
 
-// A point the band puts on a boundary segment: a core node lying on it, or the projection of a
-// core node.
+// A point the band puts on a boundary chord (see BandBuilder): a core node lying on it, or the
+// projection of a core node.
 struct ChainPoint {
-  std::uint32_t segment;
-  double t;       // position along the segment, 0..1
+  std::uint32_t chord;  // the chord's first vertex
+  double t;             // position along the chord, 0..1
   Point2 p;
-  double snap;    // a projection this close to another chain point is dropped
-  std::uint32_t id;  // the graph point of a core node; kNone for a projection
-  bool operator<(const ChainPoint& o) const { return std::tie(segment, t) < std::tie(o.segment, o.t); }
+  double snap;          // a projection this close to another chain point is dropped
+  std::uint32_t id;     // the graph point of a core node; kNone for a projection
+  bool operator<(const ChainPoint& o) const { return std::tie(chord, t) < std::tie(o.chord, o.t); }
 };
 
+// Builds the band's graph. The band follows the input boundary through its chords: the input
+// loops less the vertices that are not features, not used by the core, and lie within a
+// rounding-level tolerance of the chord over them (Douglas-Peucker). Those vertices carry no
+// shape - only wiggles of a few ulps, as in near-collinear chains - and keeping them would
+// leave slivers of that width in the band.
 class BandBuilder {
  public:
   BandBuilder(const Mesh& m, const Quadtree& tree, const Geometry& g, std::vector<NodeInfo>& nodes,
@@ -165,21 +170,32 @@ class BandBuilder {
     BandGraph graph;
     for (const Point2& p : b_.points) graph.points.push_back(TriangulationPoint{p});
     graph.mesh_node.assign(b_.points.size(), kNone);
-    graph.motion.assign(b_.points.size(), NodeMotion{NodeMotion::Kind::Fixed, 0});
+    graph.motion.assign(b_.points.size(), NodeMotion{NodeMotion::Kind::Fixed, 0, 0});
+    kept_.assign(b_.is_feature.begin(), b_.is_feature.end());
     const std::vector<std::array<std::uint32_t, 2>> core_edges = core_boundary_edges(m_, core_);
-    const std::vector<double> node_size = core_node_sizes();
     std::vector<std::uint32_t> point_of_node(m_.num_nodes(), kNone);
-    std::vector<ChainPoint> chain_points;
+    std::vector<std::uint32_t> core_boundary_nodes;
     for (const auto& e : core_edges)
-      for (std::uint32_t n : e) {
-        if (point_of_node[n] != kNone) continue;
-        point_of_node[n] = add_core_node(graph, n);
-        if (nodes_[n].status == NodeStatus::Inside) {
-          chain_points.push_back(on_segment(nodes_nearest(n), node_size[n], kNone));
-        } else if (point_of_node[n] >= b_.points.size()) {
-          chain_points.push_back(on_segment(nodes_[n].nearest, 0.0, point_of_node[n]));
+      for (std::uint32_t n : e)
+        if (point_of_node[n] == kNone) {
+          point_of_node[n] = add_core_node(graph, n);
+          core_boundary_nodes.push_back(n);
         }
+    simplify_loops();
+    for (std::uint32_t v = 0; v < b_.points.size(); ++v) graph.points[v].used = kept_[v] != 0;
+
+    const std::vector<double> node_size = core_node_sizes();
+    std::vector<ChainPoint> chain_points;
+    for (std::uint32_t n : core_boundary_nodes) {
+      const std::uint32_t id = point_of_node[n];
+      if (nodes_[n].status == NodeStatus::Inside) {
+        chain_points.push_back(on_chord(nodes_nearest(n), node_size[n], kNone));
+      } else if (id >= b_.points.size()) {
+        chain_points.push_back(on_chord(nodes_[n].nearest, 0.0, id));
+        const std::uint32_t c = chord_[nodes_[n].nearest.segment];
+        graph.motion[id] = NodeMotion{NodeMotion::Kind::Sliding, c, chord_end_[c]};
       }
+    }
     for (const auto& e : core_edges) {
       graph.constraints.push_back({point_of_node[e[0]], point_of_node[e[1]]});
       core_pairs_.push_back({std::min(point_of_node[e[0]], point_of_node[e[1]]),
@@ -191,6 +207,67 @@ class BandBuilder {
   }
 
  private:
+  // Marks the vertices each loop keeps, then maps every segment to its chord.
+  void simplify_loops() {
+    const double diag = std::hypot(b_.xmax - b_.xmin, b_.ymax - b_.ymin);
+    const double largest = std::max({std::abs(b_.xmin), std::abs(b_.xmax), std::abs(b_.ymin), std::abs(b_.ymax)});
+    tolerance_ = std::max(1e-12 * diag, 4 * std::numeric_limits<double>::epsilon() * largest);
+    chord_.assign(b_.points.size(), 0);
+    chord_end_.assign(b_.points.size(), 0);
+    for (std::size_t l = 0; l < b_.num_loops(); ++l) {
+      const std::uint32_t first = b_.loop_offset[l], last = b_.loop_offset[l + 1];
+      std::vector<std::uint32_t> anchors;
+      for (std::uint32_t v = first; v < last; ++v)
+        if (kept_[v]) anchors.push_back(v);
+      if (anchors.size() < 2) anchors = {first, farthest_from(first, first, last)};
+      for (std::uint32_t v : anchors) kept_[v] = 1;
+      for (std::size_t i = 0; i < anchors.size(); ++i) keep_far_vertices(anchors[i], anchors[(i + 1) % anchors.size()], first, last);
+      std::uint32_t anchor = last - 1;
+      while (!kept_[anchor]) --anchor;
+      for (std::uint32_t v = first; v < last; ++v) {
+        if (kept_[v]) {
+          chord_end_[anchor] = v;
+          anchor = v;
+        }
+        chord_[v] = anchor;
+      }
+      chord_end_[anchor] = first;
+      while (!kept_[chord_end_[anchor]]) chord_end_[anchor] = b_.next[chord_end_[anchor]];
+    }
+  }
+
+  std::uint32_t farthest_from(std::uint32_t v, std::uint32_t first, std::uint32_t last) const {
+    std::uint32_t best = v;
+    for (std::uint32_t w = first; w < last; ++w)
+      if (distance(b_.points[w], b_.points[v]) > distance(b_.points[best], b_.points[v])) best = w;
+    return best;
+  }
+
+  // Douglas-Peucker between kept vertices a and b (walking the loop from a to b).
+  void keep_far_vertices(std::uint32_t a, std::uint32_t b, std::uint32_t first, std::uint32_t last) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> work{{a, b}};
+    while (!work.empty()) {
+      const auto [u, w] = work.back();
+      work.pop_back();
+      const Point2 &p = b_.points[u], &q = b_.points[w];
+      const double len = distance(p, q);
+      double worst = 0;
+      std::uint32_t far = kNone;
+      for (std::uint32_t v = u + 1 == last ? first : u + 1; v != w; v = v + 1 == last ? first : v + 1) {
+        const Point2& x = b_.points[v];
+        const double d = len > 0 ? std::abs((q.x - p.x) * (x.y - p.y) - (q.y - p.y) * (x.x - p.x)) / len : distance(x, p);
+        if (d > worst) {
+          worst = d;
+          far = v;
+        }
+      }
+      if (far == kNone || worst <= tolerance_) continue;
+      kept_[far] = 1;
+      work.push_back({u, far});
+      work.push_back({far, w});
+    }
+  }
+
   // Per node: the smallest cell side among its core cells.
   std::vector<double> core_node_sizes() const {
     std::vector<double> size(m_.num_nodes(), kFar);
@@ -204,20 +281,20 @@ class BandBuilder {
 
   std::uint32_t add_core_node(BandGraph& graph, std::uint32_t n) {
     const Point2 p = node_point(m_, n);
-    NodeMotion motion{NodeMotion::Kind::Free, 0};
     if (nodes_[n].status == NodeStatus::OnBoundary) {
-      // A core node on an input vertex is that vertex; elsewhere it slides on its segment.
+      // A core node on an input vertex is that vertex (and the band keeps the vertex).
       const std::uint32_t s = nodes_[n].nearest.segment;
       for (std::uint32_t v : {s, b_.next[s]})
         if (b_.points[v].x == p.x && b_.points[v].y == p.y) {
           graph.mesh_node[v] = n;
+          kept_[v] = 1;
           return v;
         }
-      motion = NodeMotion{NodeMotion::Kind::Sliding, s};
     }
+    // Core nodes on the boundary learn their chord (and so how they slide) once it is known.
     graph.points.push_back(TriangulationPoint{p});
     graph.mesh_node.push_back(n);
-    graph.motion.push_back(motion);
+    graph.motion.push_back(NodeMotion{NodeMotion::Kind::Free, 0, 0});
     return static_cast<std::uint32_t>(graph.points.size() - 1);
   }
 
@@ -230,11 +307,14 @@ class BandBuilder {
     return i.nearest;
   }
 
-  ChainPoint on_segment(const ClosestPoint& c, double h, std::uint32_t id) const {
-    const Point2& a = b_.points[c.segment];
-    const Point2& b = b_.points[b_.next[c.segment]];
-    const double t = distance(c.point, a) / distance(a, b);
-    return ChainPoint{c.segment, t, c.point, options_.snap_fraction * h, id};
+  // The point of c's chord nearest to c's point.
+  ChainPoint on_chord(const ClosestPoint& c, double h, std::uint32_t id) const {
+    const std::uint32_t chord = chord_[c.segment];
+    const Point2& a = b_.points[chord];
+    const Point2& b = b_.points[chord_end_[chord]];
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double t = std::clamp(((c.point.x - a.x) * dx + (c.point.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+    return ChainPoint{chord, t, Point2{a.x + t * dx, a.y + t * dy}, options_.snap_fraction * h, id};
   }
 
   bool joined_by_core_edge(std::uint32_t a, std::uint32_t b) const {
@@ -247,11 +327,11 @@ class BandBuilder {
     Point2 p;
   };
 
-  // The points of one segment's chain: its ends, the core nodes on it, and the projections that
+  // The points of one chord's chain: its ends, the core nodes on it, and the projections that
   // are not too close to any of those or to each other.
-  std::vector<ChainEntry> chain_of(std::uint32_t s, const ChainPoint* first, const ChainPoint* last) const {
-    std::vector<ChainEntry> chain{{s, 0.0, b_.points[s]}};
-    const Point2& end = b_.points[b_.next[s]];
+  std::vector<ChainEntry> chain_of(std::uint32_t c, const ChainPoint* first, const ChainPoint* last) const {
+    std::vector<ChainEntry> chain{{c, 0.0, b_.points[c]}};
+    const Point2& end = b_.points[chord_end_[c]];
     for (const ChainPoint* cp = first; cp != last; ++cp) {
       if (cp->id != kNone) {
         chain.push_back({cp->id, cp->t, cp->p});
@@ -262,43 +342,45 @@ class BandBuilder {
         crowded = other->id != kNone && distance(cp->p, other->p) < cp->snap;
       if (!crowded) chain.push_back({kNone, cp->t, cp->p});
     }
-    chain.push_back({b_.next[s], 1.0, end});
+    chain.push_back({chord_end_[c], 1.0, end});
     return chain;
   }
 
-  // Each boundary segment becomes a chain through its chain points, with extra points wherever
-  // a piece is longer than the cells beside it (so band triangles across thin parts stay well
-  // shaped) - except along core edges lying on the boundary, which are already edges.
+  // Each chord becomes a chain through its chain points, with extra points wherever a piece is
+  // longer than the cells beside it (so band triangles across thin parts stay well shaped) -
+  // except along core edges lying on the boundary, which are already edges.
   void add_boundary_chains(BandGraph& graph, std::vector<ChainPoint> points) {
     std::sort(points.begin(), points.end());
     std::size_t k = 0;
-    for (std::uint32_t s = 0; s < b_.points.size(); ++s) {
+    for (std::uint32_t c = 0; c < b_.points.size(); ++c) {
+      if (!kept_[c]) continue;
+      while (k < points.size() && points[k].chord < c) ++k;
       std::size_t end = k;
-      while (end < points.size() && points[end].segment == s) ++end;
-      const std::vector<ChainEntry> chain = chain_of(s, points.data() + k, points.data() + end);
+      while (end < points.size() && points[end].chord == c) ++end;
+      const std::vector<ChainEntry> chain = chain_of(c, points.data() + k, points.data() + end);
       k = end;
-      std::uint32_t last = s;
+      std::uint32_t last = c;
       for (std::size_t i = 1; i < chain.size(); ++i) {
         const ChainEntry &p = chain[i - 1], &q = chain[i];
         if (!(p.id != kNone && q.id != kNone && joined_by_core_edge(p.id, q.id))) {
           const Point2 mid{0.5 * (p.p.x + q.p.x), 0.5 * (p.p.y + q.p.y)};
           const int pieces = static_cast<int>(std::ceil(distance(p.p, q.p) / local_cell_size(tree_, mid)));
-          for (int j = 1; j < pieces; ++j) last = add_chain_point(graph, s, last, p.t + (q.t - p.t) * j / pieces);
+          for (int j = 1; j < pieces; ++j) last = add_chain_point(graph, c, last, p.t + (q.t - p.t) * j / pieces);
         }
-        const std::uint32_t id = q.id != kNone ? q.id : add_chain_point(graph, s, last, q.t);
+        const std::uint32_t id = q.id != kNone ? q.id : add_chain_point(graph, c, last, q.t);
         if (q.id != kNone) graph.constraints.push_back({last, id});
         last = id;
       }
     }
   }
 
-  // A new point on segment s at parameter t, chained after `last`.
-  std::uint32_t add_chain_point(BandGraph& graph, std::uint32_t s, std::uint32_t last, double t) {
-    const Point2& a = b_.points[s];
-    const Point2& b = b_.points[b_.next[s]];
-    graph.points.push_back(TriangulationPoint{Point2{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}, s, b_.next[s], t});
+  // A new point on chord c at parameter t, chained after `last`.
+  std::uint32_t add_chain_point(BandGraph& graph, std::uint32_t c, std::uint32_t last, double t) {
+    const Point2& a = b_.points[c];
+    const Point2& b = b_.points[chord_end_[c]];
+    graph.points.push_back(TriangulationPoint{Point2{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}, c, chord_end_[c], t});
     graph.mesh_node.push_back(kNone);
-    graph.motion.push_back(NodeMotion{NodeMotion::Kind::Sliding, s});
+    graph.motion.push_back(NodeMotion{NodeMotion::Kind::Sliding, c, chord_end_[c]});
     const auto id = static_cast<std::uint32_t>(graph.points.size() - 1);
     graph.constraints.push_back({last, id});
     ++graph.projected;
@@ -313,6 +395,10 @@ class BandBuilder {
   const BoundaryFitOptions& options_;
   const Boundary& b_;
   std::vector<std::array<std::uint32_t, 2>> core_pairs_;  // core boundary edges as sorted point pairs
+  std::vector<char> kept_;               // per boundary vertex: a corner of the band's chords
+  std::vector<std::uint32_t> chord_;     // per boundary vertex: the chord (first vertex) it lies on
+  std::vector<std::uint32_t> chord_end_; // per kept vertex: its chord's other end
+  double tolerance_ = 0;
 };
 
 // The core cell containing p, or kNone.
@@ -370,7 +456,7 @@ std::uint32_t band_point_node(const BandGraph& band, const TriangulationResult& 
   if (p < band.mesh_node.size() && band.mesh_node[p] != kNone) return map_node(band.mesh_node[p], band.motion[p]);
   const std::uint32_t id = out.add_node(tri.points[p].x, tri.points[p].y);
   // Points the triangulation made itself (overlapping constraints) stay where they are.
-  motion.push_back(p < band.motion.size() ? band.motion[p] : NodeMotion{NodeMotion::Kind::Fixed, 0});
+  motion.push_back(p < band.motion.size() ? band.motion[p] : NodeMotion{NodeMotion::Kind::Fixed, 0, 0});
   return id;
 }
 
@@ -407,7 +493,7 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
   for (std::size_t c = 0; c < m.num_cells(); ++c) {
     if (!core[c]) continue;
     std::uint32_t ids[4];
-    for (std::size_t k = 0; k < m.cell_size(c); ++k) ids[k] = map_node(m.cell_begin(c)[k], NodeMotion{NodeMotion::Kind::Free, 0});
+    for (std::size_t k = 0; k < m.cell_size(c); ++k) ids[k] = map_node(m.cell_begin(c)[k], NodeMotion{NodeMotion::Kind::Free, 0, 0});
     out.add_cell(ids, ids + m.cell_size(c), m.cell_level[c], m.cell_leaf[c]);
     ++fitted.core_cells;
   }

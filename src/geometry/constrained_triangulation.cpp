@@ -57,6 +57,7 @@ TriangulationResult constrained_triangulation(const std::vector<TriangulationPoi
     exact.push_back(p.a == kNone ? K::Point_2(p.xy.x, p.xy.y) : exact[p.a] + (exact[p.b] - exact[p.a]) * K::FT(p.t));
   std::vector<Cdt::Vertex_handle> handle(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].used) continue;
     handle[i] = cdt.insert(exact[i]);
     handle[i]->info().value = static_cast<std::uint32_t>(i);
   }

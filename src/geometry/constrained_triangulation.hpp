@@ -20,6 +20,7 @@ struct TriangulationPoint {
   // explicit points.
   std::uint32_t a = 0xFFFFFFFFu, b = 0xFFFFFFFFu;
   double t = 0.0;
+  bool used = true;  // false: left out of the triangulation (and of every triangle)
 };
 
 struct TriangulationResult {

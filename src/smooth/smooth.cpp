@@ -48,10 +48,10 @@ Point2 target(const Mesh& m, const NodeCells& nc, std::uint32_t n) {
   return t;
 }
 
-// The point of segment s nearest to p, kept strictly inside the segment.
-Point2 onto_segment(const Boundary& b, std::uint32_t s, const Point2& p) {
-  const Point2& a = b.points[s];
-  const Point2& e = b.points[b.next[s]];
+// The point of the piece between boundary points ia and ib nearest to p, kept strictly inside.
+Point2 onto_piece(const Boundary& b, std::uint32_t ia, std::uint32_t ib, const Point2& p) {
+  const Point2& a = b.points[ia];
+  const Point2& e = b.points[ib];
   const double dx = e.x - a.x, dy = e.y - a.y;
   const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 1e-3, 1.0 - 1e-3);
   return Point2{a.x + t * dx, a.y + t * dy};
@@ -93,7 +93,7 @@ SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeM
       const Point2 goal = target(mesh, nc, n);
       for (double step : {1.0, 0.5, 0.25}) {
         Point2 p{old.x + step * (goal.x - old.x), old.y + step * (goal.y - old.y)};
-        if (motion[n].kind == NodeMotion::Kind::Sliding) p = onto_segment(boundary, motion[n].segment, p);
+        if (motion[n].kind == NodeMotion::Kind::Sliding) p = onto_piece(boundary, motion[n].a, motion[n].b, p);
         mesh.xy[2 * n] = p.x;
         mesh.xy[2 * n + 1] = p.y;
         if (worst_around(mesh, nc, n) > before + 1e-12) {

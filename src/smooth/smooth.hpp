@@ -1,5 +1,6 @@
 // Constrained smoothing: nodes move towards the centroid of the cells around them; boundary
-// nodes slide on their input segment; input vertices (and so every sharp feature) stay fixed.
+// nodes slide between the two input vertices they lie between; input vertices (and so every
+// sharp feature) stay fixed.
 // A move is kept only if the worst cell around the node gets better, so smoothing never
 // inverts a cell and never lowers the mesh's worst quality.
 #pragma once
@@ -15,7 +16,8 @@ namespace mixquad {
 struct NodeMotion {
   enum class Kind : std::uint8_t { Fixed, Free, Sliding };
   Kind kind = Kind::Fixed;
-  std::uint32_t segment = 0;  // for Sliding: the boundary segment the node stays on
+  // For Sliding: the node stays on the straight piece between boundary points a and b.
+  std::uint32_t a = 0, b = 0;
 };
 
 struct SmoothStats {

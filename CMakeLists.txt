@@ -53,6 +53,7 @@ add_library(mixquad
   src/smooth/smooth.cpp
   src/geometry/constrained_triangulation.cpp
   src/mesh/mesh_check.cpp
+  src/mesh/domain_check.cpp
   src/pipeline/pipeline.cpp
 )
 add_library(mixquad::mixquad ALIAS mixquad)

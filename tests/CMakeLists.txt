@@ -10,6 +10,7 @@ add_executable(mixquad_tests
   balance/test_balance.cpp
   geometry/test_geometry.cpp
   pipeline/test_pipeline.cpp
+  boundary/test_guarantee_matrix.cpp
 )
 target_include_directories(mixquad_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(mixquad_tests PRIVATE mixquad GTest::gtest GTest::gtest_main)

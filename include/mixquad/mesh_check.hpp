@@ -1,4 +1,4 @@
-// The library's own mesh validity checker (the structural properties meshcheck.py checks).
+// The library's own mesh validity checker: the properties meshcheck.py checks.
 #pragma once
 
 #include <cstddef>
@@ -9,6 +9,8 @@
 
 namespace mixquad {
 
+class Domain;
+
 struct MeshCheckReport {
   std::size_t inverted = 0;        // cells with signed area <= 0 or a repeated node
   std::size_t nonconvex = 0;       // quads or polygons with a reflex or flat corner
@@ -17,14 +19,29 @@ struct MeshCheckReport {
   std::size_t duplicate_nodes = 0; // distinct nodes at the same position
   std::size_t unused_nodes = 0;
   std::size_t boundary_edges = 0;  // edges of one cell
+  // Against the domain (check_fitted_mesh only):
+  std::size_t open_boundary_nodes = 0;  // nodes without exactly two boundary edges
+  std::size_t boundary_loops = 0;       // loops the boundary edges form
+  std::size_t input_loops = 0;
+  std::size_t nodes_off_boundary = 0;   // boundary nodes not on the input polyline
+  std::size_t missing_features = 0;     // sharp input vertices that are not mesh nodes
+  std::size_t cells_outside = 0;        // cells whose centroid is not inside the domain
+  double area_error = 0;                // |mesh area - domain area| / domain area
 
   bool valid() const {
-    return inverted == 0 && bad_edges == 0 && hanging_nodes == 0 && duplicate_nodes == 0 && unused_nodes == 0;
+    return inverted == 0 && bad_edges == 0 && hanging_nodes == 0 && duplicate_nodes == 0 && unused_nodes == 0 &&
+           open_boundary_nodes == 0 && boundary_loops == input_loops && nodes_off_boundary == 0 &&
+           missing_features == 0 && cells_outside == 0 && area_error <= 1e-6;
   }
   // One line listing the failed properties (empty when valid).
   std::string problems() const;
 };
 
+// Structural validity: orientation, conformity, duplicate and unused nodes.
 MeshCheckReport check_mesh(const Mesh& mesh);
+
+// Structural validity and the fit to the domain: closed boundary with one loop per input loop,
+// boundary nodes on the input polyline, every sharp feature a node, no cell outside, area.
+MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Domain& domain);
 
 }  // namespace mixquad

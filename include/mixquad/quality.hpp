@@ -1,7 +1,9 @@
 // Element quality measures (plain doubles: they measure, they do not decide).
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <string>
 
 #include "mixquad/mesh.hpp"
 
@@ -16,5 +18,19 @@ double cell_max_angle_deg(const Mesh& mesh, std::size_t cell);
 // signed); 1 for a square, <= 0 for an inverted or non-convex corner. Triangles use the
 // Verdict normalisation (2/sqrt(3) * sine), so an equilateral triangle gives 1.
 double cell_scaled_jacobian(const Mesh& mesh, std::size_t cell);
+
+// The mesh's quality summary, as --report prints it.
+struct QualityReport {
+  std::size_t quads = 0, triangles = 0, polygons = 0;
+  double min_angle = 180, max_angle = 0;  // degrees, over all cells
+  double min_jacobian = 1;                // over all cells
+  double min_quad_jacobian = 1;           // over quads
+  std::array<std::size_t, 9> min_angle_histogram{};  // cells by their min angle: [0,10), ..., [80,90]
+  std::array<std::size_t, 10> jacobian_histogram{};  // cells by scaled Jacobian: (<0.1), [0.1,0.2), ..., [0.9,1]
+};
+
+QualityReport quality_report(const Mesh& mesh);
+// A few lines of text: counts, extremes and both histograms.
+std::string format_quality_report(const QualityReport& report);
 
 }  // namespace mixquad

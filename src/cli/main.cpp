@@ -51,7 +51,9 @@ int run(const mixquad::cli::Request& request) {
 
   const mixquad::MeshResult result = mixquad::generate_mesh(domain, request.options);
   if (request.check) {
-    const mixquad::MeshCheckReport report = mixquad::check_mesh(result.mesh);
+    const mixquad::MeshCheckReport report = request.options.fit_boundary
+                                                ? mixquad::check_fitted_mesh(result.mesh, domain)
+                                                : mixquad::check_mesh(result.mesh);
     if (!report.valid()) {
       std::cerr << "mixquad: internal error: the mesh of " << request.input << " is invalid: " << report.problems()
                 << "\n";
@@ -68,6 +70,7 @@ int run(const mixquad::cli::Request& request) {
     mixquad::write_svg(result.mesh, &domain.input(), written.back());
   }
   if (!request.quiet) print_summary(request, domain, result, read_seconds, written);
+  if (request.report) std::fputs(mixquad::format_quality_report(mixquad::quality_report(result.mesh)).c_str(), stdout);
   return 0;
 }
 

@@ -50,7 +50,10 @@ po::options_description describe_options() {
        "a vertex is a sharp feature when its angle differs from 180 degrees by more than DEG")
       ("no-smooth", po::bool_switch(), "skip the constrained smoothing of the boundary band")
       ("staircase", po::bool_switch(), "skip boundary fitting: keep the quadtree's staircase boundary (for inspection)")
-      ("check", po::bool_switch(), "check the mesh (orientation, conformity) before writing; fail if invalid")
+      ("check", po::bool_switch(),
+       "check the mesh before writing (orientation, conformity, fit to the input, features, coverage); "
+       "fail with exit 1 if invalid")
+      ("report", po::bool_switch(), "print the quality summary: angles, scaled Jacobians, histograms")
       ("quiet", po::bool_switch(), "print nothing but warnings and errors");
   for (const PlannedFlag& f : kPlanned)
     d.add_options()(f.spec, po::value<std::vector<std::string>>()->multitoken()->zero_tokens(), f.what);
@@ -134,6 +137,7 @@ Request parse_command_line(int argc, const char* const* argv) {
   r.write_vtk = vm["vtk"].as<bool>() || !r.write_svg;
   r.quality = vm["quality"].as<bool>();
   r.check = vm["check"].as<bool>();
+  r.report = vm["report"].as<bool>();
   r.quiet = vm["quiet"].as<bool>();
   return r;
 }

@@ -16,6 +16,7 @@ struct Request {
   bool write_svg = false;
   bool quality = false;
   bool check = false;       // run the library checker on the result
+  bool report = false;      // print the quality summary
   bool quiet = false;
   bool show_help = false;
   bool show_version = false;

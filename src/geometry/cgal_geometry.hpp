@@ -317,7 +317,9 @@ void CgalGeometry<K>::build_boundary(const InputPolylines& input, const LoopNest
       b.xmax = std::max(b.xmax, v.x);
       b.ymin = std::min(b.ymin, v.y);
       b.ymax = std::max(b.ymax, v.y);
-      b.area += 0.5 * (v.x * q.y - q.x * v.y);
+      // Shoelace about the loop's first vertex: no cancellation far from the origin.
+      const Point2& o = b.points[first];
+      b.area += 0.5 * ((v.x - o.x) * (q.y - o.y) - (q.x - o.x) * (v.y - o.y));
     }
   }
 

@@ -99,6 +99,15 @@ std::string MeshCheckReport::problems() const {
   item("hanging_nodes", hanging_nodes);
   item("duplicate_nodes", duplicate_nodes);
   item("unused_nodes", unused_nodes);
+  item("open_boundary_nodes", open_boundary_nodes);
+  if (boundary_loops != input_loops) {
+    s << sep << "boundary_loops=" << boundary_loops << "/" << input_loops;
+    sep = " ";
+  }
+  item("nodes_off_boundary", nodes_off_boundary);
+  item("missing_features", missing_features);
+  item("cells_outside", cells_outside);
+  if (area_error > 1e-6) s << sep << "area_error=" << area_error;
   return s.str();
 }
 

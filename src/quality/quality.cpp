@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace mixquad {
@@ -73,6 +74,51 @@ double cell_scaled_jacobian(const Mesh& mesh, std::size_t cell) {
   const double sine = corners(mesh, cell).min_sine;
   // Verdict: the best triangle corner is 60 degrees, so its sines are scaled by 1/sin(60).
   return mesh.cell_type(cell) == CellType::Triangle ? sine * 2.0 / std::sqrt(3.0) : sine;
+}
+
+QualityReport quality_report(const Mesh& mesh) {
+  QualityReport r;
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    const double lo = cell_min_angle_deg(mesh, c), hi = cell_max_angle_deg(mesh, c), sj = cell_scaled_jacobian(mesh, c);
+    const std::size_t n = mesh.cell_size(c);
+    (n == 3 ? r.triangles : n == 4 ? r.quads : r.polygons) += 1;
+    r.min_angle = std::min(r.min_angle, lo);
+    r.max_angle = std::max(r.max_angle, hi);
+    r.min_jacobian = std::min(r.min_jacobian, sj);
+    if (n == 4) r.min_quad_jacobian = std::min(r.min_quad_jacobian, sj);
+    r.min_angle_histogram[std::clamp(static_cast<int>(lo / 10.0), 0, 8)] += 1;
+    r.jacobian_histogram[std::clamp(static_cast<int>(sj * 10.0), 0, 9)] += 1;
+  }
+  return r;
+}
+
+std::string format_quality_report(const QualityReport& r) {
+  const std::size_t cells = r.quads + r.triangles + r.polygons;
+  auto bar = [&](std::size_t n) {
+    const int width = cells ? static_cast<int>(std::lround(40.0 * n / cells)) : 0;
+    return std::string(static_cast<std::size_t>(width), '#');
+  };
+  char line[160];
+  std::string s;
+  std::snprintf(line, sizeof line, "quality   %zu cells: %zu quads, %zu triangles, %zu polygons\n", cells, r.quads,
+                r.triangles, r.polygons);
+  s += line;
+  std::snprintf(line, sizeof line, "  angles %.2f .. %.2f deg, min scaled Jacobian %.3f (quads %.3f)\n", r.min_angle,
+                r.max_angle, r.min_jacobian, r.min_quad_jacobian);
+  s += line;
+  s += "  min angle per cell (deg)\n";
+  for (std::size_t i = 0; i < r.min_angle_histogram.size(); ++i) {
+    std::snprintf(line, sizeof line, "    %2zu-%-3zu %9zu %s\n", 10 * i, 10 * i + 10, r.min_angle_histogram[i],
+                  bar(r.min_angle_histogram[i]).c_str());
+    s += line;
+  }
+  s += "  scaled Jacobian per cell\n";
+  for (std::size_t i = 0; i < r.jacobian_histogram.size(); ++i) {
+    std::snprintf(line, sizeof line, "    %.1f-%.1f %9zu %s\n", 0.1 * i, 0.1 * i + 0.1,
+                  r.jacobian_histogram[i], bar(r.jacobian_histogram[i]).c_str());
+    s += line;
+  }
+  return s;
 }
 
 }  // namespace mixquad

@@ -4,9 +4,10 @@
 # 1. Every bad input (data/bad/ and the shared bad/ folder) exits 2 within 5 s with one line on
 #    stderr naming the file, and writes no output (bad_clockwise_outer may instead be accepted
 #    with a warning).
-# 2. Every bundled and shared corpus input meshes at -s 6 with exit 0, and the independent
-#    checker (shared/tools/meshcheck.py, where /usr/bin/python3 has numpy) finds no inverted
-#    element, no hanging node and no duplicate node.
+# 2. Every bundled and shared corpus input meshes at -s 3 and at -a 2 -s 6 with exit 0 and
+#    passes the library checker (--check), and the independent checker
+#    (shared/tools/meshcheck.py, where /usr/bin/python3 has numpy) finds it valid: no inverted
+#    element, conforming, closed boundary, coverage, boundary fidelity, features, inside.
 # Prints "N passed, M failed"; exits non-zero on any failure.
 set -u
 src=${1:?usage: end_to_end.sh SOURCE_DIR}
@@ -44,24 +45,17 @@ fi
 for f in "$src"/data/*.poly "$shared"/data/corpus/*.poly; do
   [ -f "$f" ] || continue
   name=$(basename "$f")
-  if ! timeout 120 "$bin" -p "$f" -s 6 -u "$tmp/mesh" -v --check --quiet 2>"$tmp/stderr"; then
-    fail "$name" "mixquad failed: $(tail -n 1 "$tmp/stderr")"; continue
-  fi
-  if [ $have_checker -eq 1 ]; then
-    /usr/bin/python3 "$shared/tools/meshcheck.py" "$tmp/mesh.vtk" --input "$f" --json >"$tmp/report.json" 2>/dev/null
-    verdict=$(/usr/bin/python3 - "$tmp/report.json" <<'PY'
-import json, sys
-r = json.load(open(sys.argv[1]))
-v, c = r["validity"], r["conformity"]
-bad = {"inverted": v["inverted"] + v["degenerate"] + v["self_intersecting"],
-       "hanging": c["hanging_nodes"], "duplicates": c["duplicate_node_pairs"],
-       "edges": c["edges_shared_by_more_than_2"] + c["interior_edges_same_direction"]}
-print(" ".join(f"{k}={n}" for k, n in bad.items() if n))
-PY
-)
-    if [ -n "$verdict" ]; then fail "$name" "meshcheck: $verdict"; continue; fi
-  fi
-  passed=$((passed + 1))
+  for levels in "-s 3" "-a 2 -s 6"; do
+    # shellcheck disable=SC2086
+    if ! timeout 120 "$bin" -p "$f" $levels -u "$tmp/mesh" -v --check --quiet 2>"$tmp/stderr"; then
+      fail "$name $levels" "mixquad failed: $(tail -n 1 "$tmp/stderr")"; continue
+    fi
+    if [ $have_checker -eq 1 ] &&
+       ! /usr/bin/python3 "$shared/tools/meshcheck.py" "$tmp/mesh.vtk" --input "$f" >"$tmp/report" 2>&1; then
+      fail "$name $levels" "$(tail -n 1 "$tmp/report" | grep -oE 'failed=.*')"; continue
+    fi
+    passed=$((passed + 1))
+  done
 done
 [ $have_checker -eq 1 ] || echo "note: meshcheck.py not run (needs /usr/bin/python3 with numpy and ../shared)"
 echo "end_to_end: $passed passed, $failed failed"

@@ -69,6 +69,7 @@ TEST(Pipeline, QuadRichTransitionsGiveMoreQuads) {
     if (f.find("100k") != std::string::npos) continue;
     Options options;
     options.surface_level = 5;
+    options.fit_boundary = false;  // compare the transition tables alone
     const Domain domain = Domain::from_file(f, options);
     options.transitions = TransitionStyle::Reference;
     const MeshStats ref = generate_mesh(domain, options).stats;

@@ -1,0 +1,72 @@
+// The boundary-fitting guarantee matrix: every bundled and shared corpus input at -s 2..9,
+// alone and with -a 2..5, gives a mesh the library checker accepts: oriented, conforming,
+// closed boundary with one loop per input loop, boundary nodes on the polyline, every sharp
+// feature a node, nothing outside, the domain's area. It also prints the quality table.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+
+#include "../test_support.hpp"
+#include "mixquad/mixquad.hpp"
+
+namespace mixquad {
+namespace {
+
+struct Config {
+  int all, surface;
+};
+
+std::vector<Config> configs() {
+  std::vector<Config> out;
+  for (int s = 2; s <= 9; ++s) out.push_back({0, s});
+  for (int a = 2; a <= 5; ++a) out.push_back({a, 2 * a - 1});
+  return out;
+}
+
+std::vector<std::string> inputs() {
+  std::vector<std::string> files = test::files_in(test::source_dir() + "/data", ".poly");
+  const std::string shared = test::shared_dir();
+  for (const std::string& f : test::files_in(shared.empty() ? "" : shared + "/data/corpus", ".poly")) files.push_back(f);
+  return files;
+}
+
+class GuaranteeMatrix : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GuaranteeMatrix, EveryLevelGivesAValidFittedMesh) {
+  const std::string& file = GetParam();
+  Options options;
+  const Domain domain = Domain::from_file(file, options);
+  std::size_t cells = 0, quads = 0;
+  double worst_share = 1.0;
+  for (const Config& c : configs()) {
+    // The 100k-vertex outline is as fine as its vertices at any level; two levels suffice.
+    if (file.find("100k") != std::string::npos && c.surface != 2 && c.surface != 9) continue;
+    SCOPED_TRACE(file + " -a " + std::to_string(c.all) + " -s " + std::to_string(c.surface));
+    options.all_level = c.all;
+    options.surface_level = c.surface;
+    const MeshResult r = generate_mesh(domain, options);
+    const MeshCheckReport check = check_fitted_mesh(r.mesh, domain);
+    EXPECT_TRUE(check.valid()) << check.problems();
+    const QualityReport q = quality_report(r.mesh);
+    EXPECT_GT(q.min_jacobian, 0.0);
+    cells += r.mesh.num_cells();
+    quads += q.quads;
+    worst_share = std::min(worst_share, double(q.quads) / double(r.mesh.num_cells()));
+  }
+  std::printf("%s: %zu cells, %.1f %% quads, worst mesh %.1f %%\n", file.c_str(), cells, 100.0 * quads / cells,
+              100.0 * worst_share);
+}
+
+INSTANTIATE_TEST_SUITE_P(Inputs, GuaranteeMatrix, ::testing::ValuesIn(inputs()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = std::filesystem::path(info.param).stem().string();
+                           for (char& ch : name)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return (info.param.find("/data/corpus/") != std::string::npos ? "shared_" : "bundled_") + name;
+                         });
+
+}  // namespace
+}  // namespace mixquad

@@ -3,13 +3,31 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mixquad/quality.hpp"
 
 namespace mixquad {
 
-double cell_quality(const Mesh& mesh, std::size_t cell) { return cell_scaled_jacobian(mesh, cell); }
+double cell_quality(const Mesh& mesh, std::size_t cell) {
+  // cell_scaled_jacobian without the angles: the smallest corner sine, normalised so that an
+  // equilateral triangle scores 1.
+  const std::size_t k = mesh.cell_size(cell);
+  const std::uint32_t* n = mesh.cell_begin(cell);
+  double worst = 1.0;
+  for (std::size_t i = 0; i < k; ++i) {
+    const double* o = &mesh.xy[2 * n[i]];
+    const double* a = &mesh.xy[2 * n[(i + 1) % k]];
+    const double* b = &mesh.xy[2 * n[(i + k - 1) % k]];
+    const double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
+    const double len2 = (ux * ux + uy * uy) * (vx * vx + vy * vy);
+    worst = std::min(worst, len2 > 0 ? (ux * vy - uy * vx) / std::sqrt(len2) : -1.0);
+  }
+  constexpr double kEquilateral = 1.1547005383792515;  // 2 / sqrt(3)
+  return k == 3 ? std::min(1.0, worst * kEquilateral) : worst;
+}
 
 namespace {
+
+// Nodes whose cells are all at least this good are left where they are.
+constexpr double kGoodEnough = 0.9;
 
 struct NodeCells {
   std::vector<std::uint32_t> offset, cell;
@@ -90,6 +108,7 @@ SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeM
       if (!active[n] || motion[n].kind == NodeMotion::Kind::Fixed) continue;
       const Point2 old{mesh.xy[2 * n], mesh.xy[2 * n + 1]};
       const double before = worst_around(mesh, nc, n);
+      if (before >= kGoodEnough) continue;
       const Point2 goal = target(mesh, nc, n);
       for (double step : {1.0, 0.5, 0.25}) {
         Point2 p{old.x + step * (goal.x - old.x), old.y + step * (goal.y - old.y)};

@@ -11,6 +11,7 @@ add_executable(mixquad_tests
   geometry/test_geometry.cpp
   pipeline/test_pipeline.cpp
   boundary/test_guarantee_matrix.cpp
+  boundary/test_band_parts.cpp
 )
 target_include_directories(mixquad_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(mixquad_tests PRIVATE mixquad GTest::gtest GTest::gtest_main)

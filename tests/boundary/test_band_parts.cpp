@@ -1,0 +1,103 @@
+// The band's building blocks: exact triangulation with points on segments, recombination,
+// constrained smoothing.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "boundary/recombine.hpp"
+#include "geometry/constrained_triangulation.hpp"
+#include "mixquad/mesh_check.hpp"
+#include "smooth/smooth.hpp"
+
+namespace mixquad {
+namespace {
+
+TEST(ConstrainedTriangulation, PointsOnASegmentMakeNoSliver) {
+  // A long thin triangle whose long side carries points constructed on it: in doubles most of
+  // them are off the side by a rounding error; built exactly, none may form a sliver.
+  std::vector<TriangulationPoint> pts{{{0.1, 0.1}}, {{10.3, 0.7}}, {{5.0, 3.0}}};
+  std::vector<std::array<std::uint32_t, 2>> constraints;
+  std::uint32_t last = 0;
+  for (int i = 1; i < 50; ++i) {
+    const double t = i / 50.0;
+    pts.push_back(TriangulationPoint{{0.1 + t * 10.2, 0.1 + t * 0.6}, 0, 1, t});
+    constraints.push_back({last, static_cast<std::uint32_t>(pts.size() - 1)});
+    last = static_cast<std::uint32_t>(pts.size() - 1);
+  }
+  constraints.push_back({last, 1});
+  constraints.push_back({1, 2});
+  constraints.push_back({2, 0});
+  const TriangulationResult r = constrained_triangulation(pts, constraints);
+  EXPECT_EQ(r.points.size(), pts.size());
+  EXPECT_EQ(r.triangles.size(), 50u);  // a fan from the apex: n - 2 triangles
+  for (const auto& t : r.triangles) {
+    const Point2 &a = r.points[t[0]], &b = r.points[t[1]], &c = r.points[t[2]];
+    EXPECT_GT((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x), 1e-6);
+  }
+  EXPECT_EQ(r.num_regions, 1u);
+}
+
+TEST(ConstrainedTriangulation, ConstraintsSeparateRegions) {
+  // A square split by a constrained diagonal: two regions.
+  std::vector<TriangulationPoint> pts{{{0, 0}}, {{1, 0}}, {{1, 1}}, {{0, 1}}};
+  const TriangulationResult r = constrained_triangulation(pts, {{0, 2}});
+  EXPECT_EQ(r.triangles.size(), 2u);
+  EXPECT_EQ(r.num_regions, 2u);
+}
+
+TEST(Recombine, TwoRightTrianglesBecomeASquare) {
+  const std::vector<double> xy{0, 0, 1, 0, 1, 1, 0, 1};
+  PolygonList out;
+  recombine_triangles(xy, {{0, 1, 2}, {0, 2, 3}}, 0.4, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out.offset[1], 4u);
+  EXPECT_NEAR(worst_corner_jacobian(xy, out.node.data(), 4), 1.0, 1e-12);
+}
+
+TEST(Recombine, RefusesANonConvexQuad) {
+  // The union of these two triangles has a reflex corner at node 2.
+  const std::vector<double> xy{0, 0, 2, 0, 1, 0.2, 1, 2};
+  PolygonList out;
+  recombine_triangles(xy, {{0, 1, 2}, {0, 2, 3}}, 0.1, out);
+  EXPECT_EQ(out.size(), 2u);
+}
+
+TEST(Smooth, NeverLowersTheWorstCellAndKeepsBoundaryNodesOnTheirPiece) {
+  // A 6x6 grid of quads over [0,6]^2, interior nodes jittered; the bottom row's inner nodes
+  // slide along the bottom side, corners are fixed.
+  Mesh mesh;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.35, 0.35);
+  for (int j = 0; j <= 6; ++j)
+    for (int i = 0; i <= 6; ++i) {
+      const bool inner = i > 0 && i < 6 && j > 0 && j < 6;
+      mesh.add_node(i + (inner || (j == 0 && i > 0 && i < 6) ? jitter(rng) : 0), j + (inner ? jitter(rng) : 0));
+    }
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 6; ++i) {
+      const std::uint32_t a = j * 7 + i, n[4] = {a, a + 1, a + 8, a + 7};
+      mesh.add_cell(n, n + 4, 0, kNoLeaf);
+    }
+  Boundary b;
+  b.points = {{0, 0}, {6, 0}};
+  b.next = {1, 0};
+  std::vector<NodeMotion> motion(mesh.num_nodes());
+  for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n) {
+    const int i = n % 7, j = n / 7;
+    if (i > 0 && i < 6 && j > 0 && j < 6) motion[n].kind = NodeMotion::Kind::Free;
+    if (j == 0 && i > 0 && i < 6) motion[n] = NodeMotion{NodeMotion::Kind::Sliding, 0, 1};
+  }
+  double before = 1;
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) before = std::min(before, cell_quality(mesh, c));
+  const SmoothStats s = smooth(mesh, b, motion, std::vector<char>(mesh.num_nodes(), 1), 20);
+  double after = 1;
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) after = std::min(after, cell_quality(mesh, c));
+  EXPECT_GT(s.moves, 0u);
+  EXPECT_GE(after, before);
+  EXPECT_GT(after, 0.8);
+  for (int i = 0; i <= 6; ++i) EXPECT_EQ(mesh.xy[2 * i + 1], 0.0) << "bottom node " << i << " left its side";
+  EXPECT_TRUE(check_mesh(mesh).valid());
+}
+
+}  // namespace
+}  // namespace mixquad

@@ -141,6 +141,7 @@ struct BandGraph {
   std::vector<std::uint32_t> mesh_node;  // per point: the conforming mesh node it is, or kNone
   std::vector<NodeMotion> motion;        // per point
   std::vector<std::array<std::uint32_t, 2>> constraints;
+  std::vector<std::array<std::uint32_t, 2>> core_edges;  // the constraints that must not be split
   std::size_t projected = 0;
 };
 
@@ -198,6 +199,7 @@ class BandBuilder {
     }
     for (const auto& e : core_edges) {
       graph.constraints.push_back({point_of_node[e[0]], point_of_node[e[1]]});
+      graph.core_edges.push_back({point_of_node[e[0]], point_of_node[e[1]]});
       core_pairs_.push_back({std::min(point_of_node[e[0]], point_of_node[e[1]]),
                              std::max(point_of_node[e[0]], point_of_node[e[1]])});
     }
@@ -449,17 +451,29 @@ std::vector<char> band_regions(const TriangulationResult& tri, const Mesh& m, co
   return band;
 }
 
-// The output node of triangulation point p: a core node keeps its node; a new point gets one.
+// How a point the triangulation added may move: refinement's interior points freely; a
+// midpoint of a boundary piece along that piece's chord; a point where constraints overlap
+// not at all.
+NodeMotion added_point_motion(const BandGraph& band, const TriangulationResult::Added& added) {
+  if (added.interior) return NodeMotion{NodeMotion::Kind::Free, 0, 0};
+  const auto [a, b] = added.on;
+  if (a == kNone) return NodeMotion{NodeMotion::Kind::Fixed, 0, 0};
+  // Ends that are not input vertices know their chord.
+  for (std::uint32_t end : {a, b})
+    if (band.motion[end].kind == NodeMotion::Kind::Sliding) return band.motion[end];
+  return NodeMotion{NodeMotion::Kind::Sliding, a, b};
+}
+
+// The output node of triangulation point p: a core node keeps its node; a new point gets one,
+// with the motion its origin allows.
 template <class MapNode>
 std::uint32_t band_point_node(const BandGraph& band, const TriangulationResult& tri, std::uint32_t p, Mesh& out,
                               std::vector<NodeMotion>& motion, MapNode& map_node) {
   if (p < band.mesh_node.size() && band.mesh_node[p] != kNone) return map_node(band.mesh_node[p], band.motion[p]);
   const std::uint32_t id = out.add_node(tri.points[p].x, tri.points[p].y);
-  // Points the triangulation made itself (overlapping constraints) stay where they are.
-  motion.push_back(p < band.motion.size() ? band.motion[p] : NodeMotion{NodeMotion::Kind::Fixed, 0, 0});
+  motion.push_back(p < band.motion.size() ? band.motion[p] : added_point_motion(band, tri.added[p - band.motion.size()]));
   return id;
 }
-
 // A band cell's level is that of the finest leaf around its first corner.
 std::uint8_t band_cell_level(const Quadtree& tree, const TriangulationResult& tri, std::size_t t) {
   const double h = local_cell_size(tree, tri.points[tri.triangles[t][0]]);
@@ -476,7 +490,13 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
   for (std::size_t c = 0; c < m.num_cells(); ++c) core[c] = is_core_cell(m, c, tree, geometry, nodes, options.core_margin);
 
   const BandGraph band = BandBuilder(m, tree, geometry, nodes, core, options).build();
-  const TriangulationResult tri = constrained_triangulation(band.points, band.constraints);
+  RefinementRequest refinement;
+  refinement.refine_region = [&](const Point2& p) { return geometry.contains(p) && core_cell_at(m, tree, core, p) == kNone; };
+  refinement.frozen = band.core_edges;
+  refinement.min_angle_deg = options.refine_angle_deg;
+  refinement.min_edge_length = std::ldexp(tree.lattice.root_size, -tree.max_level()) / 8;
+  refinement.max_points = 2 * band.points.size() + 100;
+  const TriangulationResult tri = constrained_triangulation(band.points, band.constraints, &refinement);
   const std::vector<char> is_band = band_regions(tri, m, tree, core, geometry);
 
   // The fitted mesh: core cells with their nodes renumbered, then the band's triangles.

@@ -34,6 +34,8 @@ struct BoundaryFitOptions {
   // A projected point closer than this fraction of the cell size to an input vertex or to
   // another projected point on the same segment is dropped (the other point serves).
   double snap_fraction = 0.3;
+  // The band's triangles are refined (bounded Delaunay refinement) up to this smallest angle.
+  double refine_angle_deg = 20.0;
 };
 
 struct FittedMesh {

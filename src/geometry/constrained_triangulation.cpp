@@ -5,6 +5,8 @@
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace mixquad {
@@ -13,9 +15,12 @@ namespace {
 
 using K = CGAL::Exact_predicates_exact_constructions_kernel;
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-// Vertices the triangulation creates itself (where constraints overlap) keep kNone.
+// Vertices the triangulation creates itself (where constraints overlap) keep kNone until they
+// are numbered; `on` is the segment (two input points) a vertex lies on, if any.
 struct VertexIndex {
   std::uint32_t value = kNone;
+  std::array<std::uint32_t, 2> on{kNone, kNone};
+  bool interior = false;  // a circumcentre added by refinement
 };
 using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexIndex, K>;
 using Fb = CGAL::Constrained_triangulation_face_base_2<K, CGAL::Triangulation_face_base_with_info_2<std::uint32_t, K>>;
@@ -46,10 +51,139 @@ std::uint32_t label_regions(Cdt& cdt) {
   return regions;
 }
 
+Point2 rounded(const K::Point_2& p) { return Point2{CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
+
+double angle_at(const Point2& o, const Point2& a, const Point2& b) {
+  const double ux = a.x - o.x, uy = a.y - o.y, vx = b.x - o.x, vy = b.y - o.y;
+  return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
+}
+
+// Bounded Ruppert refinement of the regions the request selects.
+class Refiner {
+ public:
+  Refiner(Cdt& cdt, const RefinementRequest& request, const std::vector<Cdt::Vertex_handle>& handle)
+      : cdt_(cdt), request_(request) {
+    for (const auto& e : request.frozen)
+      if (handle[e[0]] != Cdt::Vertex_handle() && handle[e[1]] != Cdt::Vertex_handle())
+        frozen_.push_back(ordered(handle[e[0]], handle[e[1]]));
+    std::sort(frozen_.begin(), frozen_.end());
+  }
+
+  void run() {
+    std::size_t added = 0;
+    while (added < request_.max_points) {
+      const std::vector<std::array<Cdt::Vertex_handle, 3>> bad = bad_triangles();
+      std::size_t added_this_pass = 0;
+      for (const auto& t : bad) {
+        if (added >= request_.max_points) break;
+        Cdt::Face_handle f;
+        if (!cdt_.is_face(t[0], t[1], t[2], f)) continue;  // already changed in this pass
+        if (refine(f)) ++added, ++added_this_pass;
+      }
+      if (added_this_pass == 0) break;
+    }
+  }
+
+ private:
+  using Pair = std::pair<const void*, const void*>;
+  static Pair ordered(Cdt::Vertex_handle a, Cdt::Vertex_handle b) {
+    const void* x = &*a;
+    const void* y = &*b;
+    return x < y ? Pair{x, y} : Pair{y, x};
+  }
+
+  // Faces of the selected regions with an angle below the bound, except where that angle is
+  // between two constraints (an input corner no refinement can open) or an edge is too short.
+  std::vector<std::array<Cdt::Vertex_handle, 3>> bad_triangles() {
+    const std::uint32_t regions = label_regions(cdt_);
+    std::vector<double> best_area(regions, -1.0);
+    std::vector<Cdt::Face_handle> best(regions);
+    for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
+      const double area = std::abs(CGAL::to_double(cdt_.triangle(f).area()));
+      if (area > best_area[f->info()]) {
+        best_area[f->info()] = area;
+        best[f->info()] = f;
+      }
+    }
+    std::vector<char> selected(regions);
+    for (std::uint32_t r = 0; r < regions; ++r)
+      selected[r] = request_.refine_region(rounded(CGAL::centroid(cdt_.triangle(best[r]))));
+    std::vector<std::array<Cdt::Vertex_handle, 3>> bad;
+    for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
+      if (!selected[f->info()]) continue;
+      Point2 p[3];
+      for (int i = 0; i < 3; ++i) p[i] = rounded(f->vertex(i)->point());
+      int worst = 0;
+      double worst_angle = 180;
+      double shortest = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < 3; ++i) {
+        const double a = angle_at(p[i], p[(i + 1) % 3], p[(i + 2) % 3]);
+        if (a < worst_angle) worst_angle = a, worst = i;
+        shortest = std::min(shortest, std::hypot(p[(i + 1) % 3].x - p[i].x, p[(i + 1) % 3].y - p[i].y));
+      }
+      if (worst_angle >= request_.min_angle_deg || shortest < request_.min_edge_length) continue;
+      // The edges at the worst corner are f's edges opposite the two other vertices.
+      if (f->is_constrained((worst + 1) % 3) && f->is_constrained((worst + 2) % 3)) continue;
+      bad.push_back({f->vertex(0), f->vertex(1), f->vertex(2)});
+    }
+    return bad;
+  }
+
+  bool splittable(const Cdt::Edge& e) const {
+    const Cdt::Vertex_handle a = e.first->vertex(Cdt::cw(e.second)), b = e.first->vertex(Cdt::ccw(e.second));
+    return !std::binary_search(frozen_.begin(), frozen_.end(), ordered(a, b));
+  }
+
+  // Either inserts f's circumcentre, or splits the constrained edge it would encroach.
+  bool refine(Cdt::Face_handle f) {
+    const K::Point_2 c = CGAL::circumcenter(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+    // Constrained edges of f and of its neighbours that c encroaches (c inside their
+    // diametral circle).
+    std::vector<Cdt::Face_handle> around{f};
+    for (int i = 0; i < 3; ++i)
+      if (!cdt_.is_infinite(f->neighbor(i))) around.push_back(f->neighbor(i));
+    for (const Cdt::Face_handle& g : around)
+      for (int i = 0; i < 3; ++i) {
+        if (!g->is_constrained(i)) continue;
+        const K::Point_2& a = g->vertex(Cdt::cw(i))->point();
+        const K::Point_2& b = g->vertex(Cdt::ccw(i))->point();
+        if (CGAL::angle(a, c, b) != CGAL::OBTUSE) continue;
+        return splittable(Cdt::Edge(g, i)) && split(Cdt::Edge(g, i));
+      }
+    Cdt::Locate_type type;
+    int li;
+    const Cdt::Face_handle at = cdt_.locate(c, type, li, f);
+    // Only inside the face's own region: the segment from f to c must not cross a constraint,
+    // which the region label tells (labels are from this pass; new faces have none).
+    if (type != Cdt::FACE || cdt_.is_infinite(at) || at->info() != f->info()) return false;
+    cdt_.insert(c, at)->info().interior = true;
+    return true;
+  }
+
+  bool split(const Cdt::Edge& e) {
+    const Cdt::Vertex_handle a = e.first->vertex(Cdt::cw(e.second)), b = e.first->vertex(Cdt::ccw(e.second));
+    const K::Point_2 mid = CGAL::midpoint(a->point(), b->point());
+    if (std::hypot(CGAL::to_double(a->point().x() - b->point().x()), CGAL::to_double(a->point().y() - b->point().y())) <
+        2 * request_.min_edge_length)
+      return false;
+    const Cdt::Vertex_handle v = cdt_.insert(mid, e.first);
+    // Both ends lie on one input segment (the constraint), so the midpoint does too.
+    v->info().on = a->info().on[0] != kNone ? a->info().on
+                   : b->info().on[0] != kNone ? b->info().on
+                                              : std::array<std::uint32_t, 2>{a->info().value, b->info().value};
+    return true;
+  }
+
+  Cdt& cdt_;
+  const RefinementRequest& request_;
+  std::vector<Pair> frozen_;
+};
+
 }  // namespace
 
 TriangulationResult constrained_triangulation(const std::vector<TriangulationPoint>& points,
-                                              const std::vector<std::array<std::uint32_t, 2>>& constraints) {
+                                              const std::vector<std::array<std::uint32_t, 2>>& constraints,
+                                              const RefinementRequest* refinement) {
   Cdt cdt;
   std::vector<K::Point_2> exact;
   exact.reserve(points.size());
@@ -60,9 +194,12 @@ TriangulationResult constrained_triangulation(const std::vector<TriangulationPoi
     if (!points[i].used) continue;
     handle[i] = cdt.insert(exact[i]);
     handle[i]->info().value = static_cast<std::uint32_t>(i);
+    if (points[i].a != kNone) handle[i]->info().on = {points[i].a, points[i].b};
   }
   for (const auto& c : constraints)
     if (handle[c[0]] != handle[c[1]]) cdt.insert_constraint(handle[c[0]], handle[c[1]]);
+
+  if (refinement) Refiner(cdt, *refinement, handle).run();
 
   TriangulationResult out;
   for (const TriangulationPoint& p : points) out.points.push_back(p.xy);
@@ -70,7 +207,8 @@ TriangulationResult constrained_triangulation(const std::vector<TriangulationPoi
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
     if (v->info().value != kNone) continue;
     v->info().value = static_cast<std::uint32_t>(out.points.size());
-    out.points.push_back(Point2{CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y())});
+    out.points.push_back(rounded(v->point()));
+    out.added.push_back(TriangulationResult::Added{v->info().on, v->info().interior});
   }
   out.num_regions = label_regions(cdt);
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "mixquad/input.hpp"
@@ -23,10 +24,30 @@ struct TriangulationPoint {
   bool used = true;  // false: left out of the triangulation (and of every triangle)
 };
 
+// Delaunay refinement of some regions (Ruppert's algorithm, bounded): a triangle with an angle
+// below min_angle_deg gets its circumcentre, unless that point would encroach a constrained
+// edge; then a splittable edge is split at its midpoint instead, and a frozen one is left.
+struct RefinementRequest {
+  // Whether the region containing this point is to be refined (asked once per region and pass).
+  std::function<bool(const Point2&)> refine_region;
+  // Constraint edges given as frozen (point pairs, any order) are never split.
+  std::vector<std::array<std::uint32_t, 2>> frozen;
+  double min_angle_deg = 20.0;
+  double min_edge_length = 0.0;  // triangles with a shorter edge are left as they are
+  std::size_t max_points = 0;    // budget of added points
+};
+
 struct TriangulationResult {
-  // The input points first, in order; then any point the triangulation had to add where two
-  // constraints overlap.
+  // The input points first, in order; then the points the triangulation added (where two
+  // constraints overlap, or by refinement).
   std::vector<Point2> points;
+  // Per added point: the two input points of the constraint it was put on (kNone, kNone for
+  // none), and whether refinement put it in a region's interior.
+  struct Added {
+    std::array<std::uint32_t, 2> on;
+    bool interior;
+  };
+  std::vector<Added> added;
   std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise
   // Triangles connected without crossing a constraint share a region id.
   std::vector<std::uint32_t> region;
@@ -36,6 +57,7 @@ struct TriangulationResult {
 // Triangulates the convex hull of the points; constraint edges (point index pairs) appear as
 // edges (split where points lie on them).
 TriangulationResult constrained_triangulation(const std::vector<TriangulationPoint>& points,
-                                              const std::vector<std::array<std::uint32_t, 2>>& constraints);
+                                              const std::vector<std::array<std::uint32_t, 2>>& constraints,
+                                              const RefinementRequest* refinement = nullptr);
 
 }  // namespace mixquad

@@ -30,9 +30,11 @@ struct Options {
   FeatureAngles features;
   // Fit the mesh to the input boundary; off leaves the quadtree's staircase (for inspection).
   bool fit_boundary = true;
-  // Boundary handling may refine crossing quadrants this many levels beyond the requested
-  // ones, where a quadrant holds several features or several pieces of the boundary.
-  int boundary_extra_levels = 6;
+  // Boundary handling refines crossing quadrants beyond the requested level: until no quadrant
+  // holds two sharp features (at most feature_extra_levels deeper) and, at most
+  // piece_extra_levels deeper, until none holds two pieces of the boundary.
+  int feature_extra_levels = 16;
+  int piece_extra_levels = 6;
   // Constrained smoothing of the boundary band (boundary nodes slide, features stay).
   bool smooth = true;
   int smoothing_iterations = 10;

@@ -58,6 +58,11 @@ double angle_at(const Point2& o, const Point2& a, const Point2& b) {
   return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
 }
 
+// Height of the apex of an isosceles triangle with a 30-degree apex angle over a unit base.
+constexpr double kOffCentreHeight = 1.8660254037844386;
+// Refinement stops after this many passes over the triangulation.
+constexpr int kMaxPasses = 48;
+
 // Bounded Ruppert refinement of the regions the request selects.
 class Refiner {
  public:
@@ -71,7 +76,7 @@ class Refiner {
 
   void run() {
     std::size_t added = 0;
-    while (added < request_.max_points) {
+    for (int pass = 0; pass < kMaxPasses && added < request_.max_points; ++pass) {
       const std::vector<std::array<Cdt::Vertex_handle, 3>> bad = bad_triangles();
       std::size_t added_this_pass = 0;
       for (const auto& t : bad) {
@@ -134,9 +139,27 @@ class Refiner {
     return !std::binary_search(frozen_.begin(), frozen_.end(), ordered(a, b));
   }
 
-  // Either inserts f's circumcentre, or splits the constrained edge it would encroach.
-  bool refine(Cdt::Face_handle f) {
+  // Üngör's off-centre of f: on the bisector of its shortest edge, no farther from the edge
+  // than the apex of a 30-degree isosceles triangle on it, nor than the circumcentre. Nearer to the
+  // short edge than the circumcentre, it stays inside thin parts of the domain where the
+  // circumcentre would fall outside.
+  static K::Point_2 off_centre(Cdt::Face_handle f) {
+    int shortest = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 3; ++i) {
+      const double len = CGAL::to_double(CGAL::squared_distance(f->vertex(Cdt::cw(i))->point(), f->vertex(Cdt::ccw(i))->point()));
+      if (len < best) best = len, shortest = i;
+    }
     const K::Point_2 c = CGAL::circumcenter(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+    const K::Point_2 m = CGAL::midpoint(f->vertex(Cdt::cw(shortest))->point(), f->vertex(Cdt::ccw(shortest))->point());
+    const double to_c = std::sqrt(CGAL::to_double(CGAL::squared_distance(m, c)));
+    const double apex = kOffCentreHeight * std::sqrt(best);
+    return to_c <= apex ? c : m + (c - m) * K::FT(apex / to_c);
+  }
+
+  // Either inserts f's off-centre, or splits the constrained edge it would encroach.
+  bool refine(Cdt::Face_handle f) {
+    const K::Point_2 c = off_centre(f);
     // Constrained edges of f and of its neighbours that c encroaches (c inside their
     // diametral circle).
     std::vector<Cdt::Face_handle> around{f};

@@ -106,10 +106,12 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
 
   Quadtree tree = make_root_grid(geometry);
   clock.lap("root grid");
-  RefinementRules rules{options.all_level, options.surface_level, 0};
-  if (options.fit_boundary)
-    rules.boundary_level_cap =
-        std::min(kMaxDepth, std::max(options.all_level, options.surface_level) + options.boundary_extra_levels);
+  RefinementRules rules{options.all_level, options.surface_level, 0, 0};
+  if (options.fit_boundary) {
+    const int requested = std::max(options.all_level, options.surface_level);
+    rules.feature_level_cap = std::min(kMaxDepth, requested + options.feature_extra_levels);
+    rules.piece_level_cap = std::min(kMaxDepth, requested + options.piece_extra_levels);
+  }
   refine(tree, geometry, rules);
   clock.lap("refine");
   balance(tree, geometry);

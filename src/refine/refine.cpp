@@ -4,22 +4,23 @@
 
 namespace mixquad {
 
-bool boundary_is_complex(const Quadtree& tree, std::size_t leaf, const Boundary& boundary) {
+BoundaryComplexity boundary_complexity(const Quadtree& tree, std::size_t leaf, const Boundary& boundary) {
   const std::uint32_t* first = tree.seg_id.data() + tree.seg_offset[leaf];
   const std::uint32_t* last = tree.seg_id.data() + tree.seg_offset[leaf + 1];
   const Box box = tree.lattice.box(tree.leaves[leaf]);
-  int pieces = 0, features = 0;
+  BoundaryComplexity c;
   for (const std::uint32_t* s = first; s != last; ++s) {
     const std::uint32_t l = boundary.loop[*s];
     const std::uint32_t prev = *s == boundary.loop_offset[l] ? boundary.loop_offset[l + 1] - 1 : *s - 1;
     // A piece starts at every segment whose predecessor does not meet the leaf (the lists
     // are sorted).
-    if (!std::binary_search(first, last, prev)) ++pieces;
+    if (c.pieces < 2 && !std::binary_search(first, last, prev)) ++c.pieces;
     const Point2& v = boundary.points[*s];
-    if (boundary.is_feature[*s] && v.x > box.xmin && v.x < box.xmax && v.y > box.ymin && v.y < box.ymax) ++features;
-    if (pieces > 1 || features > 1) return true;
+    if (c.features < 2 && boundary.is_feature[*s] && v.x > box.xmin && v.x < box.xmax && v.y > box.ymin && v.y < box.ymax)
+      ++c.features;
+    if (c.pieces > 1 && c.features > 1) break;
   }
-  return false;
+  return c;
 }
 
 namespace {
@@ -28,9 +29,11 @@ int wanted_level(const Quadtree& tree, std::size_t i, const Geometry& geometry, 
   const Quadrant& q = tree.leaves[i];
   if (q.location != Location::Crossing) return rules.all_level;
   const int requested = std::max(rules.all_level, rules.surface_level);
-  if (q.level >= requested && q.level < rules.boundary_level_cap && boundary_is_complex(tree, i, geometry.boundary()))
-    return q.level + 1;
-  return requested;
+  if (q.level < requested) return requested;
+  if (q.level >= rules.feature_level_cap && q.level >= rules.piece_level_cap) return requested;
+  const BoundaryComplexity c = boundary_complexity(tree, i, geometry.boundary());
+  const bool split = (c.features > 1 && q.level < rules.feature_level_cap) || (c.pieces > 1 && q.level < rules.piece_level_cap);
+  return split ? q.level + 1 : requested;
 }
 
 // One pass: every leaf below its wanted level is replaced by its kept children. Children take

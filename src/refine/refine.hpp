@@ -12,15 +12,21 @@ namespace mixquad {
 struct RefinementRules {
   int all_level = 0;      // -a: leaves inside or crossing the boundary
   int surface_level = 0;  // -s: leaves crossing the boundary
-  // Boundary handling: a crossing leaf is split further, up to this level, while the
-  // boundary is not simple inside it (see boundary_is_complex). 0 turns it off.
-  int boundary_level_cap = 0;
+  // Boundary handling: a crossing leaf is split further while it holds more than one sharp
+  // feature (up to feature_level_cap) or more than one piece of the boundary (up to
+  // piece_level_cap). 0 turns a rule off. Pieces get the lower cap: two loops may come
+  // closer than any cell can resolve, features are vertices and always separate.
+  int feature_level_cap = 0;
+  int piece_level_cap = 0;
 };
 
-// Whether the boundary inside a crossing leaf is too complex to fit well: it holds more than
-// one sharp feature, or more than one piece of the boundary (two loops, or two stretches of
-// one loop: a narrow channel or gap).
-bool boundary_is_complex(const Quadtree& tree, std::size_t leaf, const Boundary& boundary);
+struct BoundaryComplexity {
+  int features = 0;  // sharp features strictly inside the leaf
+  int pieces = 0;    // stretches of the boundary crossing it (two loops, or a channel or gap)
+};
+
+// How complex the boundary is inside a crossing leaf (counts stop at 2).
+BoundaryComplexity boundary_complexity(const Quadtree& tree, std::size_t leaf, const Boundary& boundary);
 
 struct RefineStats {
   int passes = 0;

@@ -28,6 +28,8 @@ namespace {
 
 // Nodes whose cells are all at least this good are left where they are.
 constexpr double kGoodEnough = 0.9;
+// Above the mesh's quality floors (quads: scaled Jacobian 0.3; triangles: 15 degrees, 0.3).
+constexpr double kFloor = 0.35;
 
 struct NodeCells {
   std::vector<std::uint32_t> offset, cell;
@@ -49,6 +51,19 @@ double worst_around(const Mesh& m, const NodeCells& nc, std::uint32_t n) {
   double w = 1.0;
   for (std::uint32_t i = nc.offset[n]; i < nc.offset[n + 1]; ++i) w = std::min(w, cell_quality(m, nc.cell[i]));
   return w;
+}
+
+// A move is kept when the worst cell around the node gets better and no cell falls below the
+// quality floor it was above (fixing the worst cell must not break a good one).
+bool improves(const Mesh& m, const NodeCells& nc, std::uint32_t n, double worst_before,
+              const std::vector<double>& cells_before) {
+  double worst = 1.0;
+  for (std::uint32_t i = nc.offset[n]; i < nc.offset[n + 1]; ++i) {
+    const double q = cell_quality(m, nc.cell[i]);
+    if (q < std::min(cells_before[i - nc.offset[n]], kFloor)) return false;
+    worst = std::min(worst, q);
+  }
+  return worst > worst_before + 1e-12;
 }
 
 // The average of the centroids of the cells around n.
@@ -102,6 +117,7 @@ SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeM
   stats.worst_before = 1.0;
   for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n)
     if (active[n]) stats.worst_before = std::min(stats.worst_before, worst_around(mesh, nc, n));
+  std::vector<double> cells_before;
   for (int it = 0; it < iterations; ++it) {
     std::size_t moved = 0;
     for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n) {
@@ -109,13 +125,15 @@ SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeM
       const Point2 old{mesh.xy[2 * n], mesh.xy[2 * n + 1]};
       const double before = worst_around(mesh, nc, n);
       if (before >= kGoodEnough) continue;
+      cells_before.clear();
+      for (std::uint32_t i = nc.offset[n]; i < nc.offset[n + 1]; ++i) cells_before.push_back(cell_quality(mesh, nc.cell[i]));
       const Point2 goal = target(mesh, nc, n);
       for (double step : {1.0, 0.5, 0.25}) {
         Point2 p{old.x + step * (goal.x - old.x), old.y + step * (goal.y - old.y)};
         if (motion[n].kind == NodeMotion::Kind::Sliding) p = onto_piece(boundary, motion[n].a, motion[n].b, p);
         mesh.xy[2 * n] = p.x;
         mesh.xy[2 * n + 1] = p.y;
-        if (worst_around(mesh, nc, n) > before + 1e-12) {
+        if (improves(mesh, nc, n, before, cells_before)) {
           ++moved;
           break;
         }

@@ -135,6 +135,12 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   result.stats.leaves = tree.size();
   result.stats.max_level = tree.max_level();
   count_cells(result.mesh, result.stats);
+#ifndef NDEBUG
+  // Debug builds check every mesh they make.
+  const MeshCheckReport check =
+      options.fit_boundary ? check_fitted_mesh(result.mesh, domain) : check_mesh(result.mesh);
+  if (!check.valid()) throw std::logic_error("mixquad made an invalid mesh: " + check.problems());
+#endif
   return result;
 }
 

@@ -90,6 +90,28 @@ Point2 onto_piece(const Boundary& b, std::uint32_t ia, std::uint32_t ib, const P
   return Point2{a.x + t * dx, a.y + t * dy};
 }
 
+// Moves node n towards its target if that improves its cells (see improves), trying a full,
+// a half and a quarter step.
+bool try_move(Mesh& mesh, const NodeCells& nc, const Boundary& boundary, const NodeMotion& motion, std::uint32_t n,
+              std::vector<double>& cells_before) {
+  const double before = worst_around(mesh, nc, n);
+  if (before >= kGoodEnough) return false;
+  cells_before.clear();
+  for (std::uint32_t i = nc.offset[n]; i < nc.offset[n + 1]; ++i) cells_before.push_back(cell_quality(mesh, nc.cell[i]));
+  const Point2 old{mesh.xy[2 * n], mesh.xy[2 * n + 1]};
+  const Point2 goal = target(mesh, nc, n);
+  for (double step : {1.0, 0.5, 0.25}) {
+    Point2 p{old.x + step * (goal.x - old.x), old.y + step * (goal.y - old.y)};
+    if (motion.kind == NodeMotion::Kind::Sliding) p = onto_piece(boundary, motion.a, motion.b, p);
+    mesh.xy[2 * n] = p.x;
+    mesh.xy[2 * n + 1] = p.y;
+    if (improves(mesh, nc, n, before, cells_before)) return true;
+  }
+  mesh.xy[2 * n] = old.x;
+  mesh.xy[2 * n + 1] = old.y;
+  return false;
+}
+
 }  // namespace
 
 std::vector<char> nodes_near_band(const Mesh& mesh, int rings) {
@@ -118,31 +140,23 @@ SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeM
   for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n)
     if (active[n]) stats.worst_before = std::min(stats.worst_before, worst_around(mesh, nc, n));
   std::vector<double> cells_before;
+  // A node is reconsidered only when something around it moved in the previous sweep.
+  std::vector<char> dirty(active), next(mesh.num_nodes(), 0);
   for (int it = 0; it < iterations; ++it) {
     std::size_t moved = 0;
+    std::fill(next.begin(), next.end(), 0);
     for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n) {
-      if (!active[n] || motion[n].kind == NodeMotion::Kind::Fixed) continue;
-      const Point2 old{mesh.xy[2 * n], mesh.xy[2 * n + 1]};
-      const double before = worst_around(mesh, nc, n);
-      if (before >= kGoodEnough) continue;
-      cells_before.clear();
-      for (std::uint32_t i = nc.offset[n]; i < nc.offset[n + 1]; ++i) cells_before.push_back(cell_quality(mesh, nc.cell[i]));
-      const Point2 goal = target(mesh, nc, n);
-      for (double step : {1.0, 0.5, 0.25}) {
-        Point2 p{old.x + step * (goal.x - old.x), old.y + step * (goal.y - old.y)};
-        if (motion[n].kind == NodeMotion::Kind::Sliding) p = onto_piece(boundary, motion[n].a, motion[n].b, p);
-        mesh.xy[2 * n] = p.x;
-        mesh.xy[2 * n + 1] = p.y;
-        if (improves(mesh, nc, n, before, cells_before)) {
-          ++moved;
-          break;
-        }
-        mesh.xy[2 * n] = old.x;
-        mesh.xy[2 * n + 1] = old.y;
+      if (!dirty[n] || motion[n].kind == NodeMotion::Kind::Fixed) continue;
+      if (!try_move(mesh, nc, boundary, motion[n], n, cells_before)) continue;
+      ++moved;
+      for (std::uint32_t i = nc.offset[n]; i < nc.offset[n + 1]; ++i) {
+        const std::size_t c = nc.cell[i];
+        for (std::size_t k = 0; k < mesh.cell_size(c); ++k) next[mesh.cell_begin(c)[k]] = 1;
       }
     }
     stats.moves += moved;
     if (moved == 0) break;
+    for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n) dirty[n] = next[n] && active[n];
   }
   stats.worst_after = 1.0;
   for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n)

@@ -17,7 +17,7 @@ import json, sys
 rows = [b for b in json.load(open(sys.argv[1]))["benchmarks"] if b.get("aggregate_name") == "median"]
 print(f"{'case':34} {'elements':>10} {'Melem/s':>8} {'us/elem':>8} {'bytes/elem':>10} {'ms':>9}")
 for b in rows:
-    name = b["run_name"]
+    name = b["run_name"].replace("/real_time", "")
     print(f"{name:34} {b['elements']:>10.0f} {b['items_per_second'] / 1e6:>8.2f} "
           f"{1e6 / b['items_per_second']:>8.3f} {b['bytes_per_element']:>10.0f} {b['real_time']:>9.2f}")
 PY

@@ -334,14 +334,20 @@ class BandBuilder {
   std::vector<ChainEntry> chain_of(std::uint32_t c, const ChainPoint* first, const ChainPoint* last) const {
     std::vector<ChainEntry> chain{{c, 0.0, b_.points[c]}};
     const Point2& end = b_.points[chord_end_[c]];
+    // The points lie on a line in t order: the nearest kept point before a projection is the
+    // chain's last, the nearest core point after it the next core point (or the chord's end).
+    std::vector<Point2> next_fixed(static_cast<std::size_t>(last - first));
+    Point2 fixed = end;
+    for (std::ptrdiff_t i = last - first - 1; i >= 0; --i) {
+      next_fixed[i] = fixed;
+      if (first[i].id != kNone) fixed = first[i].p;
+    }
     for (const ChainPoint* cp = first; cp != last; ++cp) {
       if (cp->id != kNone) {
         chain.push_back({cp->id, cp->t, cp->p});
         continue;
       }
-      bool crowded = distance(cp->p, chain.back().p) < cp->snap || distance(cp->p, end) < cp->snap;
-      for (const ChainPoint* other = first; other != last && !crowded; ++other)
-        crowded = other->id != kNone && distance(cp->p, other->p) < cp->snap;
+      const bool crowded = distance(cp->p, chain.back().p) < cp->snap || distance(cp->p, next_fixed[cp - first]) < cp->snap;
       if (!crowded) chain.push_back({kNone, cp->t, cp->p});
     }
     chain.push_back({chord_end_[c], 1.0, end});

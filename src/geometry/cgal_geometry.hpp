@@ -31,6 +31,8 @@ class CgalGeometry final : public Geometry {
   Kernel kernel() const override { return kind_; }
   void segments_in_open_box(const Box& box, std::vector<std::uint32_t>& out) const override;
   void segments_near_box(const Box& box, std::vector<std::uint32_t>& out) const override;
+  void filter_segments_meeting_closed_box(const Box& box, const std::uint32_t* first, const std::uint32_t* last,
+                                          std::vector<std::uint32_t>& out) const override;
   void filter_segments_in_open_box(const Box& box, const std::uint32_t* first,
                                    const std::uint32_t* last,
                                    std::vector<std::uint32_t>& out) const override;
@@ -55,6 +57,7 @@ class CgalGeometry final : public Geometry {
                       const std::vector<char>& included, const FeatureAngles& features);
 
   bool segment_meets_open_box(std::uint32_t s, const Box& box) const;
+  bool segment_meets_closed_box(std::uint32_t s, const Box& box) const;
   // Per loop, whether p lies inside it (crossing parity of a ray towards +x).
   std::vector<std::pair<std::uint32_t, int>> loops_around(const Point_2& p) const;
   bool on_boundary(const Point_2& p) const;
@@ -366,6 +369,34 @@ bool CgalGeometry<K>::segment_meets_open_box(std::uint32_t s, const Box& box) co
     right = right || o == CGAL::RIGHT_TURN;
   }
   return left && right;
+}
+
+template <class K>
+bool CgalGeometry<K>::segment_meets_closed_box(std::uint32_t s, const Box& box) const {
+  // The separating axes again, now with strict separation.
+  const Point_2& a = pts_[s];
+  const Point_2& b = pts_[next_[s]];
+  const Point_2 lo(box.xmin, box.ymin), hi(box.xmax, box.ymax);
+  if (CGAL::compare_x(a, lo) == CGAL::SMALLER && CGAL::compare_x(b, lo) == CGAL::SMALLER) return false;
+  if (CGAL::compare_x(a, hi) == CGAL::LARGER && CGAL::compare_x(b, hi) == CGAL::LARGER) return false;
+  if (CGAL::compare_y(a, lo) == CGAL::SMALLER && CGAL::compare_y(b, lo) == CGAL::SMALLER) return false;
+  if (CGAL::compare_y(a, hi) == CGAL::LARGER && CGAL::compare_y(b, hi) == CGAL::LARGER) return false;
+  const Point_2 corners[4] = {lo, Point_2(box.xmax, box.ymin), hi, Point_2(box.xmin, box.ymax)};
+  bool left = false, right = false;
+  for (const Point_2& c : corners) {
+    const CGAL::Orientation o = CGAL::orientation(a, b, c);
+    left = left || o != CGAL::RIGHT_TURN;
+    right = right || o != CGAL::LEFT_TURN;
+  }
+  return left && right;
+}
+
+template <class K>
+void CgalGeometry<K>::filter_segments_meeting_closed_box(const Box& box, const std::uint32_t* first,
+                                                         const std::uint32_t* last,
+                                                         std::vector<std::uint32_t>& out) const {
+  for (; first != last; ++first)
+    if (segment_meets_closed_box(*first, box)) out.push_back(*first);
 }
 
 template <class K>

@@ -2,6 +2,9 @@
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
@@ -212,10 +215,18 @@ TriangulationResult constrained_triangulation(const std::vector<TriangulationPoi
   exact.reserve(points.size());
   for (const TriangulationPoint& p : points)
     exact.push_back(p.a == kNone ? K::Point_2(p.xy.x, p.xy.y) : exact[p.a] + (exact[p.b] - exact[p.a]) * K::FT(p.t));
+  // Insert in Hilbert order, each point located from the previous one: without it, point
+  // location walks across the triangulation for every point (quadratic along long chains).
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (points[i].used) order.push_back(i);
+  using SortTraits = CGAL::Spatial_sort_traits_adapter_2<K, CGAL::Pointer_property_map<K::Point_2>::type>;
+  CGAL::spatial_sort(order.begin(), order.end(), SortTraits(CGAL::make_property_map(exact)));
   std::vector<Cdt::Vertex_handle> handle(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!points[i].used) continue;
-    handle[i] = cdt.insert(exact[i]);
+  Cdt::Face_handle hint;
+  for (const std::size_t i : order) {
+    handle[i] = cdt.insert(exact[i], hint);
+    hint = handle[i]->face();
     handle[i]->info().value = static_cast<std::uint32_t>(i);
     if (points[i].a != kNone) handle[i]->info().on = {points[i].a, points[i].b};
   }

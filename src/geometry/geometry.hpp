@@ -55,6 +55,11 @@ class Geometry {
   virtual void filter_segments_in_open_box(const Box& box, const std::uint32_t* first,
                                            const std::uint32_t* last,
                                            std::vector<std::uint32_t>& out) const = 0;
+  // The candidates (sorted) that meet the closed box (touching its edges counts), appended in
+  // the same order.
+  virtual void filter_segments_meeting_closed_box(const Box& box, const std::uint32_t* first,
+                                                  const std::uint32_t* last,
+                                                  std::vector<std::uint32_t>& out) const = 0;
   // Whether p lies in the domain; p must not lie on the boundary.
   virtual bool contains(const Point2& p) const = 0;
   // Whether p lies exactly on a boundary segment.

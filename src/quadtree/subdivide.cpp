@@ -24,6 +24,8 @@ void classify_children(const Quadtree& tree, std::size_t leaf, const Geometry& g
       c.location = out.segs.size() > begin ? Location::Crossing : classify_empty(tree.lattice, c, geometry);
     }
     if (c.location == Location::Outside) continue;
+    if (c.location == Location::Inside && first != last)
+      geometry.filter_segments_meeting_closed_box(tree.lattice.box(c), first, last, out.segs);
     out.child[out.count++] = ClassifiedChild{c, begin, static_cast<std::uint32_t>(out.segs.size())};
   }
 }
@@ -47,6 +49,11 @@ Quadtree make_root_grid(const Geometry& geometry) {
     segs.clear();
     geometry.segments_in_open_box(tree.lattice.box(q), segs);
     q.location = !segs.empty() ? Location::Crossing : classify_empty(tree.lattice, q, geometry);
+    if (q.location == Location::Inside) {
+      std::vector<std::uint32_t> near;
+      geometry.segments_near_box(tree.lattice.box(q), near);
+      geometry.filter_segments_meeting_closed_box(tree.lattice.box(q), near.data(), near.data() + near.size(), segs);
+    }
     if (q.location != Location::Outside) tree.push(q, segs.data(), segs.data() + segs.size());
   }
   return tree;

@@ -1,6 +1,8 @@
-// Splitting a leaf: its children are classified against the parent's crossing segments only
-// (exact box/segment predicates); children that cross nothing are inside or outside as a
-// whole, decided by one point query at their centre.
+// Splitting a leaf: its children are classified against the parent's segments only (exact
+// box/segment predicates); children that cross nothing are inside or outside as a whole,
+// decided by one point query at their centre. A leaf keeps the segments that cross it
+// (Crossing), or, inside the domain, those that only touch its closed square: the boundary
+// runs along its edges, which -s refinement counts as meeting the boundary.
 #pragma once
 
 #include <cstdint>

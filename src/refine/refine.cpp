@@ -27,8 +27,10 @@ namespace {
 
 int wanted_level(const Quadtree& tree, std::size_t i, const Geometry& geometry, const RefinementRules& rules) {
   const Quadrant& q = tree.leaves[i];
-  if (q.location != Location::Crossing) return rules.all_level;
   const int requested = std::max(rules.all_level, rules.surface_level);
+  // -s counts a leaf the boundary only touches (it keeps the touching segments).
+  if (q.location != Location::Crossing)
+    return tree.seg_offset[i + 1] > tree.seg_offset[i] ? requested : rules.all_level;
   if (q.level < requested) return requested;
   if (q.level >= rules.feature_level_cap && q.level >= rules.piece_level_cap) return requested;
   const BoundaryComplexity c = boundary_complexity(tree, i, geometry.boundary());

@@ -11,7 +11,7 @@ namespace mixquad {
 
 struct RefinementRules {
   int all_level = 0;      // -a: leaves inside or crossing the boundary
-  int surface_level = 0;  // -s: leaves crossing the boundary
+  int surface_level = 0;  // -s: leaves crossing or touching the boundary
   // Boundary handling: a crossing leaf is split further while it holds more than one sharp
   // feature (up to feature_level_cap) or more than one piece of the boundary (up to
   // piece_level_cap). 0 turns a rule off. Pieces get the lower cap: two loops may come

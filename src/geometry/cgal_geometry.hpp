@@ -56,8 +56,9 @@ class CgalGeometry final : public Geometry {
   void build_boundary(const InputPolylines& input, const LoopNesting& nesting,
                       const std::vector<char>& included, const FeatureAngles& features);
 
-  bool segment_meets_open_box(std::uint32_t s, const Box& box) const;
-  bool segment_meets_closed_box(std::uint32_t s, const Box& box) const;
+  bool segment_meets_box(std::uint32_t s, const Box& box, bool closed) const;
+  void filter_segments(const Box& box, const std::uint32_t* first, const std::uint32_t* last, bool closed,
+                       std::vector<std::uint32_t>& out) const;
   // Per loop, whether p lies inside it (crossing parity of a ray towards +x).
   std::vector<std::pair<std::uint32_t, int>> loops_around(const Point_2& p) const;
   bool on_boundary(const Point_2& p) const;
@@ -350,53 +351,41 @@ void CgalGeometry<K>::build_boundary(const InputPolylines& input, const LoopNest
 }
 
 template <class K>
-bool CgalGeometry<K>::segment_meets_open_box(std::uint32_t s, const Box& box) const {
-  // Separating axes of a segment and an open box: the two coordinate axes and the segment's
-  // normal. All tests are comparisons and orientations, so exact with an exact kernel.
+bool CgalGeometry<K>::segment_meets_box(std::uint32_t s, const Box& box, bool closed) const {
+  // Separating axes of a segment and a box: the two coordinate axes and the segment's normal.
+  // All tests are comparisons and orientations, so exact with an exact kernel. An open box is
+  // also separated by a line through its edge or corner (ties separate); a closed one is not.
   const Point_2& a = pts_[s];
   const Point_2& b = pts_[next_[s]];
   const Point_2 lo(box.xmin, box.ymin), hi(box.xmax, box.ymax);
-  const bool a_left = CGAL::compare_x(a, lo) != CGAL::LARGER, b_left = CGAL::compare_x(b, lo) != CGAL::LARGER;
-  if (a_left && b_left) return false;
-  if (CGAL::compare_x(a, hi) != CGAL::SMALLER && CGAL::compare_x(b, hi) != CGAL::SMALLER) return false;
-  if (CGAL::compare_y(a, lo) != CGAL::LARGER && CGAL::compare_y(b, lo) != CGAL::LARGER) return false;
-  if (CGAL::compare_y(a, hi) != CGAL::SMALLER && CGAL::compare_y(b, hi) != CGAL::SMALLER) return false;
+  auto beyond_low = [closed](CGAL::Comparison_result c) { return closed ? c == CGAL::SMALLER : c != CGAL::LARGER; };
+  auto beyond_high = [closed](CGAL::Comparison_result c) { return closed ? c == CGAL::LARGER : c != CGAL::SMALLER; };
+  if (beyond_low(CGAL::compare_x(a, lo)) && beyond_low(CGAL::compare_x(b, lo))) return false;
+  if (beyond_high(CGAL::compare_x(a, hi)) && beyond_high(CGAL::compare_x(b, hi))) return false;
+  if (beyond_low(CGAL::compare_y(a, lo)) && beyond_low(CGAL::compare_y(b, lo))) return false;
+  if (beyond_high(CGAL::compare_y(a, hi)) && beyond_high(CGAL::compare_y(b, hi))) return false;
   const Point_2 corners[4] = {lo, Point_2(box.xmax, box.ymin), hi, Point_2(box.xmin, box.ymax)};
   bool left = false, right = false;
   for (const Point_2& c : corners) {
     const CGAL::Orientation o = CGAL::orientation(a, b, c);
-    left = left || o == CGAL::LEFT_TURN;
-    right = right || o == CGAL::RIGHT_TURN;
+    left = left || o == CGAL::LEFT_TURN || (closed && o == CGAL::COLLINEAR);
+    right = right || o == CGAL::RIGHT_TURN || (closed && o == CGAL::COLLINEAR);
   }
   return left && right;
 }
 
 template <class K>
-bool CgalGeometry<K>::segment_meets_closed_box(std::uint32_t s, const Box& box) const {
-  // The separating axes again, now with strict separation.
-  const Point_2& a = pts_[s];
-  const Point_2& b = pts_[next_[s]];
-  const Point_2 lo(box.xmin, box.ymin), hi(box.xmax, box.ymax);
-  if (CGAL::compare_x(a, lo) == CGAL::SMALLER && CGAL::compare_x(b, lo) == CGAL::SMALLER) return false;
-  if (CGAL::compare_x(a, hi) == CGAL::LARGER && CGAL::compare_x(b, hi) == CGAL::LARGER) return false;
-  if (CGAL::compare_y(a, lo) == CGAL::SMALLER && CGAL::compare_y(b, lo) == CGAL::SMALLER) return false;
-  if (CGAL::compare_y(a, hi) == CGAL::LARGER && CGAL::compare_y(b, hi) == CGAL::LARGER) return false;
-  const Point_2 corners[4] = {lo, Point_2(box.xmax, box.ymin), hi, Point_2(box.xmin, box.ymax)};
-  bool left = false, right = false;
-  for (const Point_2& c : corners) {
-    const CGAL::Orientation o = CGAL::orientation(a, b, c);
-    left = left || o != CGAL::RIGHT_TURN;
-    right = right || o != CGAL::LEFT_TURN;
-  }
-  return left && right;
+void CgalGeometry<K>::filter_segments(const Box& box, const std::uint32_t* first, const std::uint32_t* last,
+                                      bool closed, std::vector<std::uint32_t>& out) const {
+  for (; first != last; ++first)
+    if (segment_meets_box(*first, box, closed)) out.push_back(*first);
 }
 
 template <class K>
 void CgalGeometry<K>::filter_segments_meeting_closed_box(const Box& box, const std::uint32_t* first,
                                                          const std::uint32_t* last,
                                                          std::vector<std::uint32_t>& out) const {
-  for (; first != last; ++first)
-    if (segment_meets_closed_box(*first, box)) out.push_back(*first);
+  filter_segments(box, first, last, true, out);
 }
 
 template <class K>
@@ -417,8 +406,7 @@ template <class K>
 void CgalGeometry<K>::filter_segments_in_open_box(const Box& box, const std::uint32_t* first,
                                                   const std::uint32_t* last,
                                                   std::vector<std::uint32_t>& out) const {
-  for (; first != last; ++first)
-    if (segment_meets_open_box(*first, box)) out.push_back(*first);
+  filter_segments(box, first, last, false, out);
 }
 
 template <class K>

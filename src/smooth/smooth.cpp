@@ -136,9 +136,6 @@ SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeM
                    const std::vector<char>& active, int iterations) {
   const NodeCells nc = node_cells(mesh);
   SmoothStats stats;
-  stats.worst_before = 1.0;
-  for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n)
-    if (active[n]) stats.worst_before = std::min(stats.worst_before, worst_around(mesh, nc, n));
   std::vector<double> cells_before;
   // A node is reconsidered only when something around it moved in the previous sweep.
   std::vector<char> dirty(active), next(mesh.num_nodes(), 0);
@@ -158,9 +155,6 @@ SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeM
     if (moved == 0) break;
     for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n) dirty[n] = next[n] && active[n];
   }
-  stats.worst_after = 1.0;
-  for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n)
-    if (active[n]) stats.worst_after = std::min(stats.worst_after, worst_around(mesh, nc, n));
   return stats;
 }
 

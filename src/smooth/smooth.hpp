@@ -22,8 +22,6 @@ struct NodeMotion {
 
 struct SmoothStats {
   std::size_t moves = 0;
-  double worst_before = 0;  // worst cell quality among the smoothed nodes' cells
-  double worst_after = 0;
 };
 
 // The quality smoothing improves: the cell's worst corner scaled Jacobian (1 for squares and

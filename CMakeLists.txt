@@ -34,9 +34,17 @@ add_library(mixquad
   src/io/mdl_reader.cpp
   src/io/off_reader.cpp
   src/io/read_input.cpp
+  src/io/refinement_files.cpp
   src/io/atomic_file.cpp
   src/io/vtk_writer.cpp
   src/io/svg_writer.cpp
+  src/io/mesh_writer.cpp
+  src/io/gmsh_writer.cpp
+  src/io/off_writer.cpp
+  src/io/m3d_writer.cpp
+  src/io/mvm_writer.cpp
+  src/io/getfem_writer.cpp
+  src/io/medit_writer.cpp
   src/quality/quality.cpp
   src/geometry/geometry.cpp
   src/geometry/geometry_epick.cpp
@@ -45,6 +53,7 @@ add_library(mixquad
   src/quadtree/quadtree.cpp
   src/quadtree/subdivide.cpp
   src/refine/refine.cpp
+  src/refine/level_requests.cpp
   src/balance/balance.cpp
   src/conform/transition_patterns.cpp
   src/conform/conform.cpp

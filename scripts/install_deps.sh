@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # The independent mesh checker (meshcheck.py) used by the tests, and SVG to PNG.
   python3 python3-numpy python3-meshio python3-shapely librsvg2-bin
+  # Gmsh opens the .msh and .mesh files in the format tests.
+  gmsh
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -12,6 +12,7 @@ add_executable(mixquad_tests
   pipeline/test_pipeline.cpp
   boundary/test_guarantee_matrix.cpp
   boundary/test_band_parts.cpp
+  refine/test_refinement_modes.cpp
 )
 target_include_directories(mixquad_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(mixquad_tests PRIVATE mixquad GTest::gtest GTest::gtest_main)
@@ -26,6 +27,13 @@ add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_COMMAND} -E env MIXQUAD_BIN=$<TARGET_FILE:mixquad_cli>
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 1200)
+
+# Every output format through its external readers (meshio, Gmsh, where installed), every
+# refinement mode and re-meshing from the command line, and the bad refinement inputs.
+add_test(NAME cli_formats_and_modes
+  COMMAND ${CMAKE_COMMAND} -E env MIXQUAD_BIN=$<TARGET_FILE:mixquad_cli>
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/formats_and_modes.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_formats_and_modes PROPERTIES TIMEOUT 600)
 
 # find_package(mixquad) from another project, against an installed copy.
 add_test(NAME install_find_package

@@ -18,6 +18,7 @@
 #include "mixquad/mesh_check.hpp"
 #include "mixquad/options.hpp"
 #include "mixquad/quality.hpp"
+#include "mixquad/refinement_files.hpp"
 #include "mixquad/writers.hpp"
 
 namespace mixquad {
@@ -63,6 +64,7 @@ struct MeshStats {
 struct MeshResult {
   Mesh mesh;
   MeshStats stats;
+  QuadtreeSnapshot quadtree;  // the final quadtree, for NAME.oct and re-meshing
 };
 
 // Refines, balances and closes the quadtree into a conforming mesh. Throws

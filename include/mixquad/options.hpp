@@ -1,7 +1,15 @@
 // Everything a meshing run can be asked to do, with defaults. Only the CLI reads argv.
 #pragma once
 
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "mixquad/input.hpp"
+
 namespace mixquad {
+
+struct QuadtreeSnapshot;
 
 // Which CGAL kernel decides the geometric predicates.
 enum class Kernel {
@@ -22,6 +30,25 @@ struct FeatureAngles {
   double max_deg = 185.0;
 };
 
+// -b: quadrants meeting the closed box [xmin,xmax] x [ymin,ymax] get at least `level`.
+struct BlockRefinement {
+  double xmin = 0, ymin = 0, xmax = 0, ymax = 0;
+  int level = 0;
+};
+
+// -r (closed loops: quadrants inside or crossing the region they bound) and -w (any segments,
+// open polylines allowed: quadrants the segments meet) get at least `level`.
+struct ShapeRefinement {
+  InputPolylines shape;
+  int level = 0;
+};
+
+// A size field: near (x, y) quadrants are at most `size` wide, growing with the distance d
+// from it as size + grading * d.
+struct SizePoint {
+  double x = 0, y = 0, size = 0;
+};
+
 struct Options {
   int all_level = 0;      // -a: every quadrant inside or crossing the domain to this level
   int surface_level = 0;  // -s: every quadrant crossing the boundary to this level
@@ -38,6 +65,19 @@ struct Options {
   // Constrained smoothing of the boundary band (boundary nodes slide, features stay).
   bool smooth = true;
   int smoothing_iterations = 10;
+
+  // More refinement modes; a quadrant takes the highest level any of them asks.
+  std::vector<BlockRefinement> blocks;    // -b FILE.reg
+  std::vector<ShapeRefinement> regions;   // -r FILE LEVEL
+  std::vector<ShapeRefinement> drawings;  // -w FILE LEVEL
+  std::vector<SizePoint> size_points;     // --size-at X Y H
+  double grading = 0.5;                   // --grading G
+  double max_size = 0.0;                  // --max-size H: no quadrant wider (0: no bound)
+
+  // Re-meshing (-c FILE.oct): start from this quadtree instead of the root grid, and refine
+  // the leaves of the listed elements of its mesh (-l LIST) exactly one level.
+  std::shared_ptr<const QuadtreeSnapshot> start_from;
+  std::vector<std::uint32_t> refine_elements;
 };
 
 // Highest level -a / -s accept (the lattice is deeper, leaving room for boundary refinement).

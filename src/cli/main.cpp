@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <iostream>
 #include <string>
 
@@ -38,6 +39,18 @@ void print_summary(const mixquad::cli::Request& request, const mixquad::Domain& 
   for (const std::string& f : written) std::printf("  wrote     %s\n", f.c_str());
 }
 
+// Reads the files the refinement options name into the options (errors name the file).
+void load_refinement_inputs(const mixquad::cli::Request& request, mixquad::Options& options) {
+  if (!request.block_file.empty()) options.blocks = mixquad::read_block_file(request.block_file);
+  for (const auto& r : request.region_files) options.regions.push_back({mixquad::read_input(r.path), r.level});
+  for (const auto& w : request.drawing_files) options.drawings.push_back({mixquad::read_input(w.path), w.level});
+  if (request.oct_file.empty()) return;
+  auto start = std::make_shared<mixquad::QuadtreeSnapshot>(mixquad::read_quadtree_file(request.oct_file));
+  if (!request.list_file.empty())
+    options.refine_elements = mixquad::read_element_list(request.list_file, start->element_leaf.size());
+  options.start_from = std::move(start);
+}
+
 int run(const mixquad::cli::Request& request) {
   if (access(directory_of(request.output_base).c_str(), W_OK) != 0) {
     std::cerr << "mixquad: cannot write to '" << directory_of(request.output_base)
@@ -49,7 +62,9 @@ int run(const mixquad::cli::Request& request) {
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const std::string& w : domain.warnings()) std::cerr << w << "\n";
 
-  const mixquad::MeshResult result = mixquad::generate_mesh(domain, request.options);
+  mixquad::Options options = request.options;
+  load_refinement_inputs(request, options);
+  const mixquad::MeshResult result = mixquad::generate_mesh(domain, options);
   if (request.check) {
     const mixquad::MeshCheckReport report = request.options.fit_boundary
                                                 ? mixquad::check_fitted_mesh(result.mesh, domain)
@@ -61,13 +76,19 @@ int run(const mixquad::cli::Request& request) {
     }
   }
   std::vector<std::string> written;
-  if (request.write_vtk) {
-    written.push_back(request.output_base + ".vtk");
-    mixquad::write_vtk(result.mesh, written.back(), request.quality);
+  const mixquad::CellQualityData quality =
+      request.quality ? mixquad::compute_cell_quality(result.mesh) : mixquad::CellQualityData{};
+  for (const mixquad::MeshFormat format : request.formats) {
+    written.push_back(request.output_base + mixquad::format_extension(format));
+    mixquad::write_mesh(result.mesh, format, written.back(), request.quality ? &quality : nullptr);
   }
   if (request.write_svg) {
     written.push_back(request.output_base + ".svg");
     mixquad::write_svg(result.mesh, &domain.input(), written.back());
+  }
+  if (request.write_oct) {
+    written.push_back(request.output_base + ".oct");
+    mixquad::write_quadtree_file(result.quadtree, written.back());
   }
   if (!request.quiet) print_summary(request, domain, result, read_seconds, written);
   if (request.report) std::fputs(mixquad::format_quality_report(mixquad::quality_report(result.mesh)).c_str(), stdout);

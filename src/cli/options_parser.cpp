@@ -2,6 +2,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <cmath>
 #include <sstream>
 
 namespace po = boost::program_options;
@@ -9,24 +10,6 @@ namespace po = boost::program_options;
 namespace mixquad::cli {
 
 namespace {
-
-// mesher_roi flags that later mixquad versions bring: refused clearly until they exist.
-struct PlannedFlag {
-  const char* spec;
-  const char* what;
-};
-constexpr PlannedFlag kPlanned[] = {
-    {"block,b", "block refinement (-b FILE.reg)"},
-    {"region,r", "region refinement (-r FILE LEVEL)"},
-    {"drawing,w", "drawing refinement (-w FILE LEVEL)"},
-    {"octant,c", "re-meshing from a quadtree file (-c FILE.oct)"},
-    {"list,l", "element-list refinement (-l LIST)"},
-    {"gmsh,x", "Gmsh output (-x)"},
-    {"off,o", "OFF output (-o)"},
-    {"m3d,m", "M3D output (-m)"},
-    {"mvm,i", "MVM output (-i)"},
-    {"getfem,g", "GetFem output (-g)"},
-};
 
 po::options_description describe_options() {
   po::options_description d("Options");
@@ -39,8 +22,17 @@ po::options_description describe_options() {
        "output name without extension (default: the input's name)")
       ("all,a", po::value<int>()->value_name("N"), "refine every quadrant inside or crossing the domain to level N")
       ("surface,s", po::value<int>()->value_name("N"), "refine quadrants crossing the boundary to level N")
-      ("vtk,v", po::bool_switch(), "write NAME.vtk (legacy VTK; the default format)")
-      ("quality,q", po::bool_switch(), "add per-cell level, type, min angle and scaled Jacobian to the VTK file")
+      ("vtk,v", po::bool_switch(), "write NAME.vtk (legacy VTK; the default when no format is chosen)")
+      ("gmsh,x", po::bool_switch(), "write NAME.msh (Gmsh MSH 2.2 ASCII)")
+      ("off,o", po::bool_switch(), "write NAME.off (OFF)")
+      ("m3d,m", po::bool_switch(), "write NAME.m3d (MixedQuadTree M3D)")
+      ("mvm,i", po::bool_switch(), "write NAME.mvm (MVM)")
+      ("getfem,g", po::bool_switch(), "write NAME.gmf (GetFEM mesh)")
+      ("vtu", po::bool_switch(), "write NAME.vtu (VTK XML unstructured grid)")
+      ("msh41", po::bool_switch(), "write NAME.msh in Gmsh MSH 4.1 instead of 2.2 (with or without -x)")
+      ("medit", po::bool_switch(), "write NAME.mesh (Medit/GMF ASCII: meshio, Gmsh, MMG)")
+      ("quality,q", po::bool_switch(),
+       "add per-cell level, type, min angle and scaled Jacobian (VTK, VTU and MSH files)")
       ("svg", po::bool_switch(), "write NAME.svg, a picture of the mesh and the input")
       ("transitions", po::value<std::string>()->value_name("STYLE")->default_value("quad"),
        "transition patterns: 'quad' (quad-rich, through the quadrant centre) or 'reference' (MixedQuadTree's)")
@@ -55,8 +47,25 @@ po::options_description describe_options() {
        "fail with exit 1 if invalid")
       ("report", po::bool_switch(), "print the quality summary: angles, scaled Jacobians, histograms")
       ("quiet", po::bool_switch(), "print nothing but warnings and errors");
-  for (const PlannedFlag& f : kPlanned)
-    d.add_options()(f.spec, po::value<std::vector<std::string>>()->multitoken()->zero_tokens(), f.what);
+  po::options_description r("Refinement (all combine: a quadrant takes the highest level asked of it)");
+  r.add_options()
+      ("block,b", po::value<std::string>()->value_name("FILE"),
+       "block regions: quadrants meeting each block of FILE.reg get its level")
+      ("region,r", po::value<std::vector<std::string>>()->multitoken()->composing()->value_name("FILE LEVEL"),
+       "quadrants inside or crossing the closed polylines of FILE (.poly, .mdl) get LEVEL; repeatable")
+      ("drawing,w", po::value<std::vector<std::string>>()->multitoken()->composing()->value_name("FILE LEVEL"),
+       "quadrants the segments of FILE (.poly, open polylines allowed) meet get LEVEL; repeatable")
+      ("size-at", po::value<std::vector<std::string>>()->composing()->value_name("X,Y,H"),
+       "size field: quadrants near (X,Y) at most H wide, growing with the distance (see --grading); repeatable")
+      ("grading", po::value<double>()->value_name("G")->default_value(0.5),
+       "how fast the --size-at sizes grow: H + G * distance")
+      ("max-size", po::value<double>()->value_name("H"), "no quadrant wider than H")
+      ("octant,c", po::value<std::string>()->value_name("FILE"),
+       "start from the quadtree FILE.oct a previous run wrote (same input), keeping its alignment")
+      ("list,l", po::value<std::string>()->value_name("FILE"),
+       "refine the listed elements (0-based indices, one per line) of the mesh made from -c FILE.oct one level")
+      ("no-oct", po::bool_switch(), "do not write NAME.oct (the final quadtree, for -c)");
+  d.add(r);
   return d;
 }
 
@@ -65,9 +74,10 @@ std::string help_text(const po::options_description& d) {
   s << "mixquad: conforming quad-dominant meshes of 2D polygonal domains with a quadtree\n\n"
        "usage: mixquad -p INPUT.poly [-u NAME] [-a N] [-s N] [-v] [-q] [options]\n"
        "       mixquad -d INPUT.mdl  ...\n\n"
-       "example: mixquad -p data/a.poly -a 2 -s 6 -u a_mesh -v\n\n"
+       "examples: mixquad -p data/a.poly -a 2 -s 6 -u a_mesh -v\n"
+       "          mixquad -p data/a.poly -c a_mesh.oct -l elements.txt -u a_finer   (re-mesh, listed elements finer)\n\n"
     << d
-    << "\nNot available yet (refused): -b, -r, -w, -c, -l, -x, -o, -m, -i, -g.\n"
+    << "\nFile layouts: docs/formats.md. Every output is written to a temporary file and renamed.\n"
        "Exit status: 0 success, 2 bad input or usage, 1 internal error.\n";
   return s.str();
 }
@@ -94,6 +104,86 @@ int parse_level(const po::variables_map& vm, const char* name, const char* flag)
   return level;
 }
 
+double parse_number(const std::string& text, const std::string& what) {
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(value))
+    throw UsageError{what + ": '" + text + "' is not a number"};
+  return value;
+}
+
+double parse_positive(const po::variables_map& vm, const char* name, const std::string& what) {
+  const double v = vm[name].as<double>();
+  if (!(v > 0) || !std::isfinite(v)) throw UsageError{what + " must be a positive number"};
+  return v;
+}
+
+// "-r FILE LEVEL -r FILE2 LEVEL2" arrives as one list of tokens.
+std::vector<LeveledFile> parse_leveled_files(const po::variables_map& vm, const char* name, const char* flag) {
+  std::vector<LeveledFile> out;
+  if (!vm.count(name)) return out;
+  const auto& tokens = vm[name].as<std::vector<std::string>>();
+  if (tokens.size() % 2 != 0) throw UsageError{std::string(flag) + " takes a file and a level: " + flag + " FILE LEVEL"};
+  for (std::size_t i = 0; i < tokens.size(); i += 2) {
+    const double level = parse_number(tokens[i + 1], std::string(flag) + " " + tokens[i] + " LEVEL");
+    if (level != std::floor(level) || level < 0 || level > kMaxRequestedLevel)
+      throw UsageError{std::string(flag) + " " + tokens[i] + " " + tokens[i + 1] + ": the level must be an integer between 0 and " +
+                       std::to_string(kMaxRequestedLevel)};
+    out.push_back(LeveledFile{tokens[i], static_cast<int>(level)});
+  }
+  return out;
+}
+
+std::vector<SizePoint> parse_size_points(const po::variables_map& vm) {
+  std::vector<SizePoint> out;
+  if (!vm.count("size-at")) return out;
+  for (const std::string& spec : vm["size-at"].as<std::vector<std::string>>()) {
+    std::vector<std::string> parts;
+    std::size_t start = 0;
+    for (std::size_t comma; (comma = spec.find(',', start)) != std::string::npos; start = comma + 1)
+      parts.push_back(spec.substr(start, comma - start));
+    parts.push_back(spec.substr(start));
+    if (parts.size() != 3) throw UsageError{"--size-at takes X,Y,H (three numbers, comma separated), not '" + spec + "'"};
+    const SizePoint p{parse_number(parts[0], "--size-at X"), parse_number(parts[1], "--size-at Y"),
+                      parse_number(parts[2], "--size-at H")};
+    if (!(p.size > 0)) throw UsageError{"--size-at " + spec + ": the size H must be positive"};
+    out.push_back(p);
+  }
+  return out;
+}
+
+void parse_refinement(const po::variables_map& vm, Request& r) {
+  if (vm.count("block")) r.block_file = vm["block"].as<std::string>();
+  r.region_files = parse_leveled_files(vm, "region", "-r");
+  r.drawing_files = parse_leveled_files(vm, "drawing", "-w");
+  r.options.size_points = parse_size_points(vm);
+  r.options.grading = vm["grading"].as<double>();
+  if (!(r.options.grading >= 0) || !std::isfinite(r.options.grading)) throw UsageError{"--grading must be 0 or more"};
+  if (vm.count("max-size")) r.options.max_size = parse_positive(vm, "max-size", "--max-size");
+  if (vm.count("octant")) r.oct_file = vm["octant"].as<std::string>();
+  if (vm.count("list")) r.list_file = vm["list"].as<std::string>();
+  if (!r.list_file.empty() && r.oct_file.empty())
+    throw UsageError{"-l needs -c FILE.oct: the element indices are those of the mesh made from it"};
+  r.write_oct = !vm["no-oct"].as<bool>();
+}
+
+std::vector<MeshFormat> parse_formats(const po::variables_map& vm) {
+  const std::pair<const char*, MeshFormat> flags[] = {
+      {"vtk", MeshFormat::Vtk}, {"vtu", MeshFormat::Vtu}, {"off", MeshFormat::Off},     {"m3d", MeshFormat::M3d},
+      {"mvm", MeshFormat::Mvm}, {"getfem", MeshFormat::GetFem}, {"medit", MeshFormat::Medit}};
+  std::vector<MeshFormat> formats;
+  for (const auto& [name, format] : flags)
+    if (vm[name].as<bool>()) formats.push_back(format);
+  if (vm["msh41"].as<bool>()) formats.push_back(MeshFormat::Gmsh41);
+  else if (vm["gmsh"].as<bool>()) formats.push_back(MeshFormat::Gmsh22);
+  return formats;
+}
+
 }  // namespace
 
 Request parse_command_line(int argc, const char* const* argv) {
@@ -109,10 +199,6 @@ Request parse_command_line(int argc, const char* const* argv) {
   r.help_text = help_text(description);
   if (vm.count("help")) { r.show_help = true; return r; }
   if (vm.count("version")) { r.show_version = true; return r; }
-  for (const PlannedFlag& f : kPlanned) {
-    const std::string name(f.spec, std::string(f.spec).find(','));
-    if (vm.count(name)) throw UsageError{std::string(f.what) + " is not available in this version of mixquad"};
-  }
   if (vm.count("poly") && vm.count("mdl")) throw UsageError{"give one input: -p or -d, not both"};
   if (!vm.count("poly") && !vm.count("mdl")) throw UsageError{"no input: give -p FILE.poly or -d FILE.mdl"};
   r.input = vm.count("poly") ? vm["poly"].as<std::string>() : vm["mdl"].as<std::string>();
@@ -134,11 +220,13 @@ Request parse_command_line(int argc, const char* const* argv) {
   r.options.fit_boundary = !vm["staircase"].as<bool>();
   r.options.smooth = !vm["no-smooth"].as<bool>();
   r.write_svg = vm["svg"].as<bool>();
-  r.write_vtk = vm["vtk"].as<bool>() || !r.write_svg;
+  r.formats = parse_formats(vm);
+  if (r.formats.empty() && !r.write_svg) r.formats.push_back(MeshFormat::Vtk);
   r.quality = vm["quality"].as<bool>();
   r.check = vm["check"].as<bool>();
   r.report = vm["report"].as<bool>();
   r.quiet = vm["quiet"].as<bool>();
+  parse_refinement(vm, r);
   return r;
 }
 

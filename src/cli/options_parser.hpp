@@ -5,19 +5,32 @@
 #include <vector>
 
 #include "mixquad/options.hpp"
+#include "mixquad/writers.hpp"
 
 namespace mixquad::cli {
+
+struct LeveledFile {
+  std::string path;
+  int level = 0;
+};
 
 struct Request {
   Options options;
   std::string input;        // -p / -d
   std::string output_base;  // -u (no extension)
-  bool write_vtk = false;
+  std::vector<MeshFormat> formats;  // mesh files to write (NAME + the format's extension)
   bool write_svg = false;
   bool quality = false;
   bool check = false;       // run the library checker on the result
   bool report = false;      // print the quality summary
   bool quiet = false;
+  bool write_oct = true;    // NAME.oct, unless --no-oct
+  // Refinement inputs, read by the run (their errors name the file).
+  std::string block_file;   // -b
+  std::vector<LeveledFile> region_files;   // -r
+  std::vector<LeveledFile> drawing_files;  // -w
+  std::string oct_file;     // -c
+  std::string list_file;    // -l
   bool show_help = false;
   bool show_version = false;
   std::string help_text;

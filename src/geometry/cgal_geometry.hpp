@@ -15,6 +15,7 @@
 #include <sstream>
 #include <utility>
 
+#include "geometry/box_predicates.hpp"
 #include "geometry/geometry.hpp"
 #include "geometry/segment_tree.hpp"
 
@@ -352,26 +353,7 @@ void CgalGeometry<K>::build_boundary(const InputPolylines& input, const LoopNest
 
 template <class K>
 bool CgalGeometry<K>::segment_meets_box(std::uint32_t s, const Box& box, bool closed) const {
-  // Separating axes of a segment and a box: the two coordinate axes and the segment's normal.
-  // All tests are comparisons and orientations, so exact with an exact kernel. An open box is
-  // also separated by a line through its edge or corner (ties separate); a closed one is not.
-  const Point_2& a = pts_[s];
-  const Point_2& b = pts_[next_[s]];
-  const Point_2 lo(box.xmin, box.ymin), hi(box.xmax, box.ymax);
-  auto beyond_low = [closed](CGAL::Comparison_result c) { return closed ? c == CGAL::SMALLER : c != CGAL::LARGER; };
-  auto beyond_high = [closed](CGAL::Comparison_result c) { return closed ? c == CGAL::LARGER : c != CGAL::SMALLER; };
-  if (beyond_low(CGAL::compare_x(a, lo)) && beyond_low(CGAL::compare_x(b, lo))) return false;
-  if (beyond_high(CGAL::compare_x(a, hi)) && beyond_high(CGAL::compare_x(b, hi))) return false;
-  if (beyond_low(CGAL::compare_y(a, lo)) && beyond_low(CGAL::compare_y(b, lo))) return false;
-  if (beyond_high(CGAL::compare_y(a, hi)) && beyond_high(CGAL::compare_y(b, hi))) return false;
-  const Point_2 corners[4] = {lo, Point_2(box.xmax, box.ymin), hi, Point_2(box.xmin, box.ymax)};
-  bool left = false, right = false;
-  for (const Point_2& c : corners) {
-    const CGAL::Orientation o = CGAL::orientation(a, b, c);
-    left = left || o == CGAL::LEFT_TURN || (closed && o == CGAL::COLLINEAR);
-    right = right || o == CGAL::RIGHT_TURN || (closed && o == CGAL::COLLINEAR);
-  }
-  return left && right;
+  return mixquad::segment_meets_box<K>(pts_[s], pts_[next_[s]], box, closed);
 }
 
 template <class K>

@@ -1,5 +1,7 @@
 #include "geometry/geometry.hpp"
 
+#include "mixquad/io.hpp"
+
 namespace mixquad {
 
 std::unique_ptr<Geometry> make_geometry(const InputPolylines& input, Kernel kernel,
@@ -10,6 +12,54 @@ std::unique_ptr<Geometry> make_geometry(const InputPolylines& input, Kernel kern
     case Kernel::Epick: break;
   }
   return make_geometry_epick(input, features);
+}
+
+namespace {
+
+// A region is a domain of its own; a box meets it when a boundary segment meets the closed
+// box or, touching none, the box's centre lies inside.
+class RegionShape final : public RefinementShape {
+ public:
+  explicit RegionShape(std::unique_ptr<Geometry> region) : region_(std::move(region)) {}
+  bool meets_box(const Box& box) const override {
+    near_.clear();
+    hits_.clear();
+    region_->segments_near_box(box, near_);
+    region_->filter_segments_meeting_closed_box(box, near_.data(), near_.data() + near_.size(), hits_);
+    if (!hits_.empty()) return true;
+    return region_->contains(Point2{0.5 * (box.xmin + box.xmax), 0.5 * (box.ymin + box.ymax)});
+  }
+
+ private:
+  std::unique_ptr<Geometry> region_;
+  mutable std::vector<std::uint32_t> near_, hits_;  // scratch; queries are not concurrent
+};
+
+}  // namespace
+
+std::unique_ptr<RefinementShape> make_region_shape(const InputPolylines& loops, Kernel kernel) {
+  InputPolylines region = loops;
+  if (region.loops.empty()) assemble_loops(region);
+  return std::make_unique<RegionShape>(make_geometry(region, kernel, FeatureAngles{}));
+}
+
+std::unique_ptr<RefinementShape> make_drawing_shape(const InputPolylines& drawing, Kernel kernel) {
+  if (drawing.segments.empty()) throw InputError(drawing.file, 0, "the drawing has no segments");
+  std::vector<std::array<Point2, 2>> segments;
+  segments.reserve(drawing.segments.size());
+  for (const InputSegment& s : drawing.segments) {
+    if (s.a >= drawing.points.size() || s.b >= drawing.points.size())
+      throw InputError(drawing.file, s.line, "segment uses a vertex that does not exist");
+    const Point2 a = drawing.points[s.a], b = drawing.points[s.b];
+    if (a.x == b.x && a.y == b.y) throw InputError(drawing.file, s.line, "segment has zero length");
+    segments.push_back({a, b});
+  }
+  switch (kernel) {
+    case Kernel::Fast: return make_drawing_shape_fast(segments);
+    case Kernel::Epeck: return make_drawing_shape_epeck(segments);
+    case Kernel::Epick: break;
+  }
+  return make_drawing_shape_epick(segments);
 }
 
 }  // namespace mixquad

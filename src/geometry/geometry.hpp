@@ -5,6 +5,7 @@
 // the quadtree stages compiled once and lets a checking wrapper compare two kernels.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -77,6 +78,24 @@ class Geometry {
   Boundary boundary_;
   std::vector<std::string> warnings_;
 };
+
+// A shape refinement asks about (-r region, -w drawing): which quadrant boxes it meets.
+class RefinementShape {
+ public:
+  virtual ~RefinementShape() = default;
+  // Whether the closed box meets a segment of the shape or, for a region, lies inside it.
+  virtual bool meets_box(const Box& box) const = 0;
+};
+
+// A region: closed loops validated like a domain (InputError otherwise).
+std::unique_ptr<RefinementShape> make_region_shape(const InputPolylines& loops, Kernel kernel);
+// A drawing: any segments, open polylines allowed; indices must be in range and no segment
+// may have zero length (InputError naming the line).
+std::unique_ptr<RefinementShape> make_drawing_shape(const InputPolylines& drawing, Kernel kernel);
+// One per kernel translation unit: the drawing's segments as point pairs.
+std::unique_ptr<RefinementShape> make_drawing_shape_fast(const std::vector<std::array<Point2, 2>>& segments);
+std::unique_ptr<RefinementShape> make_drawing_shape_epick(const std::vector<std::array<Point2, 2>>& segments);
+std::unique_ptr<RefinementShape> make_drawing_shape_epeck(const std::vector<std::array<Point2, 2>>& segments);
 
 // Validates the input (self-intersection, crossing or touching loops, hole points, empty
 // domain; InputError on failure), orients the loops, detects features and builds the queries.

@@ -27,8 +27,14 @@ class SegmentTree {
     segments_.reserve(pts.size());
     for (std::size_t s = 0; s < pts.size(); ++s)
       segments_.emplace_back(lift(pts[s]), lift(pts[next[s]]));
-    tree_ = std::make_unique<Tree>(segments_.begin(), segments_.end());
-    tree_->build();
+    build_tree();
+  }
+  // Segment s runs from ends[s].first to ends[s].second.
+  void build(const std::vector<std::pair<Point_2, Point_2>>& ends) {
+    segments_.clear();
+    segments_.reserve(ends.size());
+    for (const auto& [a, b] : ends) segments_.emplace_back(lift(a), lift(b));
+    build_tree();
   }
 
   // Segments whose closed bounding boxes meet the closed box b.
@@ -57,6 +63,10 @@ class SegmentTree {
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
   static Point_3 lift(const Point_2& p) { return Point_3(p.x(), p.y(), 0); }
+  void build_tree() {
+    tree_ = std::make_unique<Tree>(segments_.begin(), segments_.end());
+    tree_->build();
+  }
 
   template <class Query>
   void collect(const Query& query, std::vector<std::uint32_t>& out) const {

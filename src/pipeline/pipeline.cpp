@@ -3,6 +3,8 @@
 //   Domain -> root grid -> refine -> balance -> conform -> fit boundary -> Mesh
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +14,7 @@
 #include "geometry/geometry.hpp"
 #include "mixquad/mixquad.hpp"
 #include "quadtree/subdivide.hpp"
+#include "refine/level_requests.hpp"
 #include "refine/refine.hpp"
 #include "smooth/smooth.hpp"
 
@@ -95,6 +98,65 @@ void count_cells(const Mesh& mesh, MeshStats& stats) {
   }
 }
 
+Quadtree tree_from_snapshot(const QuadtreeSnapshot& s, const Geometry& geometry) {
+  const Lattice lattice{s.origin_x, s.origin_y, s.root_size, s.roots_x, s.roots_y};
+  std::vector<Quadrant> leaves;
+  leaves.reserve(s.leaves.size());
+  for (const QuadtreeLeaf& l : s.leaves) leaves.push_back(Quadrant{l.x, l.y, l.level, Location::Inside});
+  std::optional<Quadtree> tree = tree_from_leaves(lattice, leaves, geometry);
+  if (!tree) throw InputError(s.file, 0, "the quadtree does not cover this domain (made for another input?)");
+  return std::move(*tree);
+}
+
+// The options' refinement requests, with -l's leaves: those of the listed elements of the
+// mesh the start quadtree made.
+std::vector<std::unique_ptr<LevelRequest>> all_level_requests(const Options& options) {
+  std::vector<std::unique_ptr<LevelRequest>> requests = level_requests_from(options);
+  if (options.refine_elements.empty()) return requests;
+  if (!options.start_from) throw std::invalid_argument("-l needs the quadtree its elements came from (-c FILE.oct)");
+  const QuadtreeSnapshot& s = *options.start_from;
+  std::vector<Quadrant> leaves;
+  for (const std::uint32_t e : options.refine_elements) {
+    if (e >= s.element_leaf.size())
+      throw std::invalid_argument("-l: element " + std::to_string(e) + " is not in the mesh of " + s.file);
+    const QuadtreeLeaf& l = s.leaves[s.element_leaf[e]];
+    leaves.push_back(Quadrant{l.x, l.y, l.level, Location::Inside});
+  }
+  requests.push_back(make_leaf_split_request(std::move(leaves)));
+  return requests;
+}
+
+// The leaf an element lies in: the one that made it, or for a band element the leaf holding
+// its centroid.
+std::uint32_t element_leaf(const Quadtree& tree, const Mesh& mesh, std::size_t c) {
+  if (mesh.cell_leaf[c] != kNoLeaf) return mesh.cell_leaf[c];
+  double x = 0, y = 0;
+  const std::size_t n = mesh.cell_size(c);
+  for (std::size_t k = 0; k < n; ++k) {
+    x += mesh.xy[2 * mesh.cell_begin(c)[k]] / n;
+    y += mesh.xy[2 * mesh.cell_begin(c)[k] + 1] / n;
+  }
+  const double unit = tree.lattice.unit();
+  const std::int64_t leaf = tree.find_leaf(static_cast<std::int64_t>(std::floor((x - tree.lattice.origin_x) / unit)),
+                                           static_cast<std::int64_t>(std::floor((y - tree.lattice.origin_y) / unit)));
+  if (leaf < 0) throw std::logic_error("a mesh element lies in no quadtree leaf");
+  return static_cast<std::uint32_t>(leaf);
+}
+
+QuadtreeSnapshot snapshot_of(const Quadtree& tree, const Mesh& mesh) {
+  QuadtreeSnapshot s;
+  s.origin_x = tree.lattice.origin_x;
+  s.origin_y = tree.lattice.origin_y;
+  s.root_size = tree.lattice.root_size;
+  s.roots_x = tree.lattice.roots_x;
+  s.roots_y = tree.lattice.roots_y;
+  s.leaves.reserve(tree.size());
+  for (const Quadrant& q : tree.leaves) s.leaves.push_back(QuadtreeLeaf{q.x, q.y, q.level});
+  s.element_leaf.reserve(mesh.num_cells());
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) s.element_leaf.push_back(element_leaf(tree, mesh, c));
+  return s;
+}
+
 }  // namespace
 
 MeshResult generate_mesh(const Domain& domain, const Options& options) {
@@ -104,9 +166,11 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   MeshResult result;
   StageClock clock(result.stats.stages);
 
-  Quadtree tree = make_root_grid(geometry);
+  Quadtree tree = options.start_from ? tree_from_snapshot(*options.start_from, geometry) : make_root_grid(geometry);
   clock.lap("root grid");
-  RefinementRules rules{options.all_level, options.surface_level, 0, 0};
+  const std::vector<std::unique_ptr<LevelRequest>> requests = all_level_requests(options);
+  RefinementRules rules{options.all_level, options.surface_level, 0, 0, {}};
+  for (const auto& r : requests) rules.requests.push_back(r.get());
   if (options.fit_boundary) {
     const int requested = std::max(options.all_level, options.surface_level);
     rules.feature_level_cap = std::min(kMaxDepth, requested + options.feature_extra_levels);
@@ -132,6 +196,7 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
     result.mesh = std::move(conforming.mesh);
   }
 
+  result.quadtree = snapshot_of(tree, result.mesh);
   result.stats.leaves = tree.size();
   result.stats.max_level = tree.max_level();
   count_cells(result.mesh, result.stats);

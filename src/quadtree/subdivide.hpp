@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "geometry/geometry.hpp"
@@ -30,5 +31,11 @@ void classify_children(const Quadtree& tree, std::size_t leaf, const Geometry& g
 
 // Classifies the root squares of a new tree over the domain's bounding box.
 Quadtree make_root_grid(const Geometry& geometry);
+
+// A tree of the given leaves (sorted, not overlapping), classified against the domain; leaves
+// outside it are dropped. Empty when the leaves do not cover the domain (made for another
+// domain): every part of the root grid they leave out must lie outside it.
+std::optional<Quadtree> tree_from_leaves(const Lattice& lattice, const std::vector<Quadrant>& leaves,
+                                         const Geometry& geometry);
 
 }  // namespace mixquad

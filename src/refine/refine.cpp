@@ -25,7 +25,8 @@ BoundaryComplexity boundary_complexity(const Quadtree& tree, std::size_t leaf, c
 
 namespace {
 
-int wanted_level(const Quadtree& tree, std::size_t i, const Geometry& geometry, const RefinementRules& rules) {
+// The level -a, -s and boundary handling want for leaf i.
+int surface_rules_level(const Quadtree& tree, std::size_t i, const Geometry& geometry, const RefinementRules& rules) {
   const Quadrant& q = tree.leaves[i];
   const int requested = std::max(rules.all_level, rules.surface_level);
   // -s counts a leaf the boundary only touches (it keeps the touching segments).
@@ -36,6 +37,12 @@ int wanted_level(const Quadtree& tree, std::size_t i, const Geometry& geometry, 
   const BoundaryComplexity c = boundary_complexity(tree, i, geometry.boundary());
   const bool split = (c.features > 1 && q.level < rules.feature_level_cap) || (c.pieces > 1 && q.level < rules.piece_level_cap);
   return split ? q.level + 1 : requested;
+}
+
+int wanted_level(const Quadtree& tree, std::size_t i, const Geometry& geometry, const RefinementRules& rules) {
+  int level = surface_rules_level(tree, i, geometry, rules);
+  for (const LevelRequest* r : rules.requests) level = std::max(level, r->level_for(tree.lattice, tree.leaves[i]));
+  return level;
 }
 
 // One pass: every leaf below its wanted level is replaced by its kept children. Children take

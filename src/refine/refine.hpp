@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <vector>
 
 #include "geometry/geometry.hpp"
 #include "quadtree/quadtree.hpp"
+#include "refine/level_requests.hpp"
 
 namespace mixquad {
 
@@ -18,6 +20,8 @@ struct RefinementRules {
   // closer than any cell can resolve, features are vertices and always separate.
   int feature_level_cap = 0;
   int piece_level_cap = 0;
+  // The other modes (-b, -r, -w, size field, -l); not owned.
+  std::vector<const LevelRequest*> requests;
 };
 
 struct BoundaryComplexity {

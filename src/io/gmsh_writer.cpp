@@ -1,0 +1,159 @@
+// Gmsh MSH ASCII writers, versions 2.2 and 4.1. Node tags are node index + 1 and element tags
+// cell index + 1 in both, so $ElementData rows name the same cells in either version.
+#include <algorithm>
+#include <iomanip>
+#include <numeric>
+#include <ostream>
+#include <vector>
+
+#include "atomic_file.hpp"
+#include "mixquad/writers.hpp"
+
+namespace mixquad {
+namespace {
+
+// The one surface every node and element belongs to: elementary entity 1, physical group 1.
+constexpr int kSurfaceTag = 1;
+constexpr int kPhysicalTag = 1;
+
+// Gmsh element types: 2 is the 3-node triangle, 3 the 4-node quadrangle.
+int gmsh_element_type(CellType type) { return type == CellType::Triangle ? 2 : 3; }
+
+void write_header(std::ostream& out, const char* version) {
+  out << std::setprecision(17);
+  out << "$MeshFormat\n" << version << " 0 8\n$EndMeshFormat\n";
+}
+
+void write_coordinates(const Mesh& mesh, std::size_t i, std::ostream& out) {
+  out << mesh.xy[2 * i] << ' ' << mesh.xy[2 * i + 1] << " 0\n";
+}
+
+void write_element_nodes(const Mesh& mesh, std::size_t c, std::ostream& out) {
+  for (std::size_t k = 0; k < mesh.cell_size(c); ++k) out << ' ' << mesh.cell_begin(c)[k] + 1;
+  out << '\n';
+}
+
+// One $ElementData section: a scalar view named `name` at time 0, time step 0, one row per cell
+// of `order` (cell indices). Gmsh matches rows to elements by tag, but meshio by position, so
+// `order` is the order of the $Elements section.
+template <class Value>
+void write_element_data(std::ostream& out, const char* name, const std::vector<Value>& values,
+                        const std::vector<std::size_t>& order) {
+  out << "$ElementData\n1\n\"" << name << "\"\n1\n0\n3\n0\n1\n" << order.size() << '\n';
+  for (std::size_t c : order) out << c + 1 << ' ' << values[c] << '\n';
+  out << "$EndElementData\n";
+}
+
+void write_quality(const CellQualityData& q, const std::vector<std::size_t>& order,
+                   std::ostream& out) {
+  write_element_data(out, "level", q.level, order);
+  write_element_data(out, "type", q.type, order);
+  write_element_data(out, "min_angle", q.min_angle, order);
+  write_element_data(out, "scaled_jacobian", q.scaled_jacobian, order);
+}
+
+std::vector<std::size_t> cells_of_type(const Mesh& mesh, CellType type) {
+  std::vector<std::size_t> cells;
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    if (mesh.cell_type(c) == type) cells.push_back(c);
+  }
+  return cells;
+}
+
+void write_entities(const Mesh& mesh, std::ostream& out) {
+  double lo[2] = {0.0, 0.0}, hi[2] = {0.0, 0.0};
+  if (mesh.num_nodes() > 0) {
+    for (int d = 0; d < 2; ++d) lo[d] = hi[d] = mesh.xy[d];
+    for (std::size_t i = 0; i < mesh.xy.size(); ++i) {
+      lo[i % 2] = std::min(lo[i % 2], mesh.xy[i]);
+      hi[i % 2] = std::max(hi[i % 2], mesh.xy[i]);
+    }
+  }
+  // No points, curves or volumes; one surface with its bounding box, one physical tag and no
+  // bounding curves.
+  out << "$Entities\n0 0 1 0\n"
+      << kSurfaceTag << ' ' << lo[0] << ' ' << lo[1] << " 0 " << hi[0] << ' ' << hi[1] << " 0 1 "
+      << kPhysicalTag << " 0\n$EndEntities\n";
+}
+
+// One block on the surface: all node tags, then all coordinates.
+void write_nodes41(const Mesh& mesh, std::ostream& out) {
+  const std::size_t n = mesh.num_nodes();
+  out << "$Nodes\n";
+  if (n == 0) {
+    out << "0 0 0 0\n$EndNodes\n";
+    return;
+  }
+  out << "1 " << n << " 1 " << n << '\n' << "2 " << kSurfaceTag << " 0 " << n << '\n';
+  for (std::size_t i = 0; i < n; ++i) out << i + 1 << '\n';
+  for (std::size_t i = 0; i < n; ++i) write_coordinates(mesh, i, out);
+  out << "$EndNodes\n";
+}
+
+// One block per element type present (a block holds one type), triangles first; returns the
+// cells in the order written.
+std::vector<std::size_t> write_elements41(const Mesh& mesh, std::ostream& out) {
+  std::vector<std::vector<std::size_t>> blocks;
+  for (CellType type : {CellType::Triangle, CellType::Quad}) {
+    std::vector<std::size_t> cells = cells_of_type(mesh, type);
+    if (!cells.empty()) blocks.push_back(std::move(cells));
+  }
+  const std::size_t m = mesh.num_cells();
+  out << "$Elements\n" << blocks.size() << ' ' << m << ' ' << (m ? 1 : 0) << ' ' << m << '\n';
+  std::vector<std::size_t> order;
+  for (const std::vector<std::size_t>& cells : blocks) {
+    out << "2 " << kSurfaceTag << ' ' << gmsh_element_type(mesh.cell_type(cells[0])) << ' '
+        << cells.size() << '\n';
+    for (std::size_t c : cells) {
+      out << c + 1;
+      write_element_nodes(mesh, c, out);
+    }
+    order.insert(order.end(), cells.begin(), cells.end());
+  }
+  out << "$EndElements\n";
+  return order;
+}
+
+}  // namespace
+
+void write_gmsh22(const Mesh& mesh, const std::string& path, const CellQualityData* quality) {
+  detail::require_no_polygons(mesh, MeshFormat::Gmsh22, path);
+  detail::require_matching_quality(mesh, quality, path);
+  detail::AtomicFile file(path);
+  std::ostream& out = file.stream();
+  write_header(out, "2.2");
+  out << "$Nodes\n" << mesh.num_nodes() << '\n';
+  for (std::size_t i = 0; i < mesh.num_nodes(); ++i) {
+    out << i + 1 << ' ';
+    write_coordinates(mesh, i, out);
+  }
+  out << "$EndNodes\n$Elements\n" << mesh.num_cells() << '\n';
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    // tag, type, 2 tags (physical, elementary), nodes
+    out << c + 1 << ' ' << gmsh_element_type(mesh.cell_type(c)) << " 2 " << kPhysicalTag << ' '
+        << kSurfaceTag;
+    write_element_nodes(mesh, c, out);
+  }
+  out << "$EndElements\n";
+  if (quality) {
+    std::vector<std::size_t> order(mesh.num_cells());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    write_quality(*quality, order, out);
+  }
+  file.commit();
+}
+
+void write_gmsh41(const Mesh& mesh, const std::string& path, const CellQualityData* quality) {
+  detail::require_no_polygons(mesh, MeshFormat::Gmsh41, path);
+  detail::require_matching_quality(mesh, quality, path);
+  detail::AtomicFile file(path);
+  std::ostream& out = file.stream();
+  write_header(out, "4.1");
+  write_entities(mesh, out);
+  write_nodes41(mesh, out);
+  const std::vector<std::size_t> order = write_elements41(mesh, out);
+  if (quality) write_quality(*quality, order, out);
+  file.commit();
+}
+
+}  // namespace mixquad

@@ -63,6 +63,7 @@ add_library(mixquad
   src/geometry/constrained_triangulation.cpp
   src/mesh/mesh_check.cpp
   src/mesh/domain_check.cpp
+  src/mesh/quality_floors.cpp
   src/pipeline/pipeline.cpp
 )
 add_library(mixquad::mixquad ALIAS mixquad)

@@ -44,4 +44,22 @@ MeshCheckReport check_mesh(const Mesh& mesh);
 // boundary nodes on the input polyline, every sharp feature a node, no cell outside, area.
 MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Domain& domain);
 
+// The quality floors boundary fitting guarantees: every quad's scaled Jacobian at least
+// kFloorQuadJacobian; every corner angle at least kFloorAngleDeg, except in an input angle
+// below 2 kFloorAngleDeg (a corner inside the triangle an input vertex makes with its two
+// neighbours), where it must reach half of that input angle.
+constexpr double kFloorQuadJacobian = 0.3;
+constexpr double kFloorAngleDeg = 15.0;
+
+struct QualityFloorReport {
+  std::size_t low_jacobian_quads = 0;
+  std::size_t small_angle_cells = 0;
+  double worst_quad_jacobian = 1.0;
+  double worst_angle_deg = 180.0;  // smallest corner angle that was not excused
+  bool met() const { return low_jacobian_quads == 0 && small_angle_cells == 0; }
+  std::string problems() const;  // one line, empty when met
+};
+
+QualityFloorReport check_quality_floors(const Mesh& mesh, const Domain& domain);
+
 }  // namespace mixquad

@@ -461,6 +461,7 @@ std::vector<char> band_regions(const TriangulationResult& tri, const Mesh& m, co
 // midpoint of a boundary piece along that piece's chord; a point where constraints overlap
 // not at all.
 NodeMotion added_point_motion(const BandGraph& band, const TriangulationResult::Added& added) {
+  if (added.pinned) return NodeMotion{NodeMotion::Kind::Fixed, 0, 0};
   if (added.interior) return NodeMotion{NodeMotion::Kind::Free, 0, 0};
   const auto [a, b] = added.on;
   if (a == kNone) return NodeMotion{NodeMotion::Kind::Fixed, 0, 0};
@@ -499,6 +500,7 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
   RefinementRequest refinement;
   refinement.refine_region = [&](const Point2& p) { return geometry.contains(p) && core_cell_at(m, tree, core, p) == kNone; };
   refinement.frozen = band.core_edges;
+  refinement.local_size = [&](const Point2& p) { return local_cell_size(tree, p); };
   refinement.min_angle_deg = options.refine_angle_deg;
   refinement.min_edge_length = std::ldexp(tree.lattice.root_size, -tree.max_level()) / 8;
   refinement.max_points = 2 * band.points.size() + 100;

@@ -28,7 +28,12 @@ struct HalfEdge {
   bool operator<(const HalfEdge& o) const { return std::tie(lo, hi, triangle) < std::tie(o.lo, o.hi, o.triangle); }
 };
 
+// A triangle with a corner below the quality floor's angle (sine of 15 degrees): pairing it
+// into a good quad is worth more than any pairing of two good triangles.
+constexpr double kSliverSine = 0.25881904510252074;
+
 struct Candidate {
+  bool rescues_sliver;
   double score;
   std::uint32_t t1, t2;
   std::array<std::uint32_t, 4> quad;
@@ -55,9 +60,15 @@ std::vector<Candidate> candidates(const std::vector<double>& xy, const std::vect
     const std::uint32_t d = tris[f.triangle][(f.corner + 2) % 3];
     const std::array<std::uint32_t, 4> quad{a, d, b, c};
     const double score = worst_corner_jacobian(xy, quad.data(), 4);
-    if (score >= min_jacobian) out.push_back(Candidate{score, e.triangle, f.triangle, quad});
+    if (score < min_jacobian) continue;
+    const bool sliver = worst_corner_jacobian(xy, te.data(), 3) < kSliverSine ||
+                        worst_corner_jacobian(xy, tris[f.triangle].data(), 3) < kSliverSine;
+    out.push_back(Candidate{sliver, score, e.triangle, f.triangle, quad});
   }
-  std::sort(out.begin(), out.end(), [](const Candidate& x, const Candidate& y) { return x.score > y.score; });
+  // Slivers first (a gap's triangle and its trapezoid partner), then best quads first.
+  std::sort(out.begin(), out.end(), [](const Candidate& x, const Candidate& y) {
+    return std::tie(x.rescues_sliver, x.score) > std::tie(y.rescues_sliver, y.score);
+  });
   return out;
 }
 

@@ -24,6 +24,7 @@ struct VertexIndex {
   std::uint32_t value = kNone;
   std::array<std::uint32_t, 2> on{kNone, kNone};
   bool interior = false;  // a circumcentre added by refinement
+  bool pinned = false;    // placed by the GapOpener
 };
 using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexIndex, K>;
 using Fb = CGAL::Constrained_triangulation_face_base_2<K, CGAL::Triangulation_face_base_with_info_2<std::uint32_t, K>>;
@@ -56,10 +57,185 @@ std::uint32_t label_regions(Cdt& cdt) {
 
 Point2 rounded(const K::Point_2& p) { return Point2{CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
 
+double edge_length(const Cdt::Edge& e) {
+  const Point2 a = rounded(e.first->vertex(Cdt::cw(e.second))->point());
+  const Point2 b = rounded(e.first->vertex(Cdt::ccw(e.second))->point());
+  return std::hypot(b.x - a.x, b.y - a.y);
+}
+
 double angle_at(const Point2& o, const Point2& a, const Point2& b) {
   const double ux = a.x - o.x, uy = a.y - o.y, vx = b.x - o.x, vy = b.y - o.y;
   return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
 }
+
+// Labels the regions and asks the request which to refine (once per region, at the centroid
+// of its largest triangle).
+std::vector<char> selected_regions(Cdt& cdt, const RefinementRequest& request) {
+  const std::uint32_t regions = label_regions(cdt);
+  std::vector<double> best_area(regions, -1.0);
+  std::vector<Cdt::Face_handle> best(regions);
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    const double area = std::abs(CGAL::to_double(cdt.triangle(f).area()));
+    if (area > best_area[f->info()]) {
+      best_area[f->info()] = area;
+      best[f->info()] = f;
+    }
+  }
+  std::vector<char> selected(regions);
+  for (std::uint32_t r = 0; r < regions; ++r)
+    selected[r] = request.refine_region(rounded(CGAL::centroid(cdt.triangle(best[r]))));
+  return selected;
+}
+
+struct Vec {
+  double x, y;
+};
+Vec unit(const Point2& from, const Point2& to) {
+  const double dx = to.x - from.x, dy = to.y - from.y, n = std::hypot(dx, dy);
+  return Vec{dx / n, dy / n};
+}
+double dot(const Vec& a, const Vec& b) { return a.x * b.x + a.y * b.y; }
+double angle_between_deg(const Vec& a, const Vec& b) {
+  return std::atan2(std::abs(a.x * b.y - a.y * b.x), dot(a, b)) * 180.0 / M_PI;
+}
+
+// Opens the gaps refinement leaves alone. Where two boundary points stand closer than
+// refinement may go (two loops 1e-9 apart, the mouth of a hair-thin spike), the Delaunay
+// triangle on that gap has its apex a cell away: a sliver no point insertion near the gap can
+// fix without grading down to the gap's scale. Instead each side of the gap gets two points
+// at a distance d ~ the local size from its ends: on a wall that leaves the gap's end
+// sideways (a vertex almost on an edge), else inside, diagonally away from the gap (a mouth).
+// The gap and the two points form a trapezoid widening from the gap to d, which recombination
+// makes one quad (angles 45 and 135 degrees at a mouth). Across channels (both walls parallel,
+// the triangles pair into long rectangles) nothing is added.
+class GapOpener {
+ public:
+  GapOpener(Cdt& cdt, const RefinementRequest& request, double min_edge_length)
+      : cdt_(cdt), request_(request), min_edge_length_(min_edge_length) {}
+
+  void run() {
+    if (!request_.local_size) return;
+    const std::vector<char> selected = selected_regions(cdt_, request_);
+    std::vector<Placement> placements;
+    for (auto e = cdt_.finite_edges_begin(); e != cdt_.finite_edges_end(); ++e) {
+      if (cdt_.is_constrained(*e)) continue;
+      const Cdt::Vertex_handle a = e->first->vertex(Cdt::cw(e->second)), b = e->first->vertex(Cdt::ccw(e->second));
+      const Point2 pa = rounded(a->point()), pb = rounded(b->point());
+      if (std::hypot(pb.x - pa.x, pb.y - pa.y) >= min_edge_length_ || !on_wall(a) || !on_wall(b)) continue;
+      for (const Cdt::Face_handle f : {e->first, e->first->neighbor(e->second)}) {
+        if (cdt_.is_infinite(f) || !selected[f->info()]) continue;
+        const Cdt::Vertex_handle apex = f->vertex(3 - f->index(a) - f->index(b));
+        open_side(a, b, apex, f, placements);
+      }
+    }
+    for (const Placement& p : placements) insert(p);
+  }
+
+ private:
+  // A point to add: on the constraint from `from` to `wall_end`, or (no wall) inside.
+  struct Placement {
+    K::Point_2 point;
+    Cdt::Vertex_handle from, wall_end;
+  };
+
+  bool on_wall(Cdt::Vertex_handle v) const {
+    auto edges = cdt_.incident_edges(v), end = edges;
+    do {
+      if (!cdt_.is_infinite(*edges) && cdt_.is_constrained(*edges)) return true;
+    } while (++edges != end);
+    return false;
+  }
+
+  // Constraint edges at v as (direction, far end).
+  std::vector<std::pair<Vec, Cdt::Vertex_handle>> walls(Cdt::Vertex_handle v) const {
+    std::vector<std::pair<Vec, Cdt::Vertex_handle>> out;
+    auto edges = cdt_.incident_edges(v), end = edges;
+    do {
+      if (cdt_.is_infinite(*edges) || !cdt_.is_constrained(*edges)) continue;
+      const Cdt::Face_handle g = edges->first;
+      Cdt::Vertex_handle w = g->vertex(Cdt::cw(edges->second));
+      if (w == v) w = g->vertex(Cdt::ccw(edges->second));
+      out.emplace_back(unit(rounded(v->point()), rounded(w->point())), w);
+    } while (++edges != end);
+    return out;
+  }
+
+  void open_side(Cdt::Vertex_handle a, Cdt::Vertex_handle b, Cdt::Vertex_handle apex, Cdt::Face_handle f,
+                 std::vector<Placement>& out) const {
+    const Point2 pa = rounded(a->point()), pb = rounded(b->point()), pc = rounded(apex->point());
+    const Vec u = unit(pa, pb);
+    const Point2 mid{0.5 * (pa.x + pb.x), 0.5 * (pa.y + pb.y)};
+    Vec n{-u.y, u.x};
+    if (dot(n, Vec{pc.x - mid.x, pc.y - mid.y}) < 0) n = Vec{-n.x, -n.y};
+    if (angle_between_deg(unit(pc, pa), unit(pc, pb)) >= request_.min_angle_deg || spans_channel(a, b, apex)) return;
+    const double to_apex = std::hypot(pc.x - mid.x, pc.y - mid.y);
+    const double d = std::min(0.5 * request_.local_size(mid), 0.4 * to_apex);
+    Placement pa_place, pb_place;
+    if (!place(a, Vec{-u.x, -u.y}, n, d, f, pa_place) || !place(b, u, n, d, f, pb_place)) return;
+    out.push_back(pa_place);
+    out.push_back(pb_place);
+  }
+
+  // The gap's two triangles on this side lean on walls from a and b that run side by side.
+  bool spans_channel(Cdt::Vertex_handle a, Cdt::Vertex_handle b, Cdt::Vertex_handle apex) const {
+    for (const auto& [wa, ea] : walls(a))
+      for (const auto& [wb, eb] : walls(b)) {
+        if (ea != apex && eb != apex) continue;
+        if (angle_between_deg(wa, wb) < request_.min_angle_deg) return true;
+      }
+    return false;
+  }
+
+  // The point for gap end v: `away` points from the gap along it, n to this side.
+  bool place(Cdt::Vertex_handle v, const Vec& away, const Vec& n, double d, Cdt::Face_handle f, Placement& out) const {
+    const Vec diagonal = unit(Point2{0, 0}, Point2{away.x + n.x, away.y + n.y});
+    for (const auto& [w, end] : walls(v)) {
+      // A wall continuing the gap's line would make the trapezoid flat.
+      if (dot(w, n) < -1e-9 || angle_between_deg(w, away) < 30 || angle_between_deg(w, diagonal) > 60) continue;
+      const Point2 pv = rounded(v->point()), pe = rounded(end->point());
+      const double t = std::min(d, 0.5 * std::hypot(pe.x - pv.x, pe.y - pv.y)) / std::hypot(pe.x - pv.x, pe.y - pv.y);
+      out = Placement{v->point() + (end->point() - v->point()) * K::FT(t), v, end};
+      return true;
+    }
+    const Point2 pv = rounded(v->point());
+    const K::Point_2 c(pv.x + d * (away.x + n.x), pv.y + d * (away.y + n.y));
+    Cdt::Locate_type type;
+    int li;
+    const Cdt::Face_handle at = cdt_.locate(c, type, li, f);
+    if (type != Cdt::FACE || cdt_.is_infinite(at) || at->info() != f->info() || near_constraint(at, c, 0.25 * d)) return false;
+    out = Placement{c, Cdt::Vertex_handle(), Cdt::Vertex_handle()};
+    return true;
+  }
+
+  // Whether a constraint edge of face g or its neighbours passes within `clearance` of c.
+  bool near_constraint(Cdt::Face_handle g, const K::Point_2& c, double clearance) const {
+    std::vector<Cdt::Face_handle> around{g};
+    for (int i = 0; i < 3; ++i)
+      if (!cdt_.is_infinite(g->neighbor(i))) around.push_back(g->neighbor(i));
+    for (const Cdt::Face_handle h : around)
+      for (int i = 0; i < 3; ++i) {
+        if (!h->is_constrained(i)) continue;
+        const K::Segment_2 s(h->vertex(Cdt::cw(i))->point(), h->vertex(Cdt::ccw(i))->point());
+        if (CGAL::to_double(CGAL::squared_distance(s, c)) < clearance * clearance) return true;
+      }
+    return false;
+  }
+
+  void insert(const Placement& p) {
+    const Cdt::Vertex_handle v = cdt_.insert(p.point);
+    if (v->info().value != kNone || v->info().on[0] != kNone || v->info().pinned) return;  // already there
+    v->info().pinned = true;
+    if (p.from == Cdt::Vertex_handle()) return;
+    // On the wall from `from` to `wall_end`: the input segment they lie on.
+    v->info().on = p.from->info().on[0] != kNone       ? p.from->info().on
+                   : p.wall_end->info().on[0] != kNone ? p.wall_end->info().on
+                                                       : std::array<std::uint32_t, 2>{p.from->info().value, p.wall_end->info().value};
+  }
+
+  Cdt& cdt_;
+  const RefinementRequest& request_;
+  double min_edge_length_;
+};
 
 // Height of the apex of an isosceles triangle with a 30-degree apex angle over a unit base.
 constexpr double kOffCentreHeight = 1.8660254037844386;
@@ -103,19 +279,7 @@ class Refiner {
   // Faces of the selected regions with an angle below the bound, except where that angle is
   // between two constraints (an input corner no refinement can open) or an edge is too short.
   std::vector<std::array<Cdt::Vertex_handle, 3>> bad_triangles() {
-    const std::uint32_t regions = label_regions(cdt_);
-    std::vector<double> best_area(regions, -1.0);
-    std::vector<Cdt::Face_handle> best(regions);
-    for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
-      const double area = std::abs(CGAL::to_double(cdt_.triangle(f).area()));
-      if (area > best_area[f->info()]) {
-        best_area[f->info()] = area;
-        best[f->info()] = f;
-      }
-    }
-    std::vector<char> selected(regions);
-    for (std::uint32_t r = 0; r < regions; ++r)
-      selected[r] = request_.refine_region(rounded(CGAL::centroid(cdt_.triangle(best[r]))));
+    const std::vector<char> selected = selected_regions(cdt_, request_);
     std::vector<std::array<Cdt::Vertex_handle, 3>> bad;
     for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
       if (!selected[f->info()]) continue;
@@ -182,16 +346,26 @@ class Refiner {
     // Only inside the face's own region: the segment from f to c must not cross a constraint,
     // which the region label tells (labels are from this pass; new faces have none).
     if (type != Cdt::FACE || cdt_.is_infinite(at) || at->info() != f->info()) return false;
+    if (breaks_gap(c, at)) return false;
     cdt_.insert(c, at)->info().interior = true;
     return true;
+  }
+
+  // Whether inserting c would replace a triangle on an edge too short to refine (a gap the
+  // GapOpener bridged with a trapezoid): its new apex would be c, a sliver.
+  bool breaks_gap(const K::Point_2& c, Cdt::Face_handle at) const {
+    conflicts_.clear();
+    cdt_.get_conflicts(c, std::back_inserter(conflicts_), at);
+    for (const Cdt::Face_handle g : conflicts_)
+      for (int i = 0; i < 3; ++i)
+        if (edge_length(Cdt::Edge(g, i)) < request_.min_edge_length) return true;
+    return false;
   }
 
   bool split(const Cdt::Edge& e) {
     const Cdt::Vertex_handle a = e.first->vertex(Cdt::cw(e.second)), b = e.first->vertex(Cdt::ccw(e.second));
     const K::Point_2 mid = CGAL::midpoint(a->point(), b->point());
-    if (std::hypot(CGAL::to_double(a->point().x() - b->point().x()), CGAL::to_double(a->point().y() - b->point().y())) <
-        2 * request_.min_edge_length)
-      return false;
+    if (edge_length(e) < 2 * request_.min_edge_length) return false;
     const Cdt::Vertex_handle v = cdt_.insert(mid, e.first);
     // Both ends lie on one input segment (the constraint), so the midpoint does too.
     v->info().on = a->info().on[0] != kNone ? a->info().on
@@ -203,6 +377,7 @@ class Refiner {
   Cdt& cdt_;
   const RefinementRequest& request_;
   std::vector<Pair> frozen_;
+  mutable std::vector<Cdt::Face_handle> conflicts_;  // scratch
 };
 
 }  // namespace
@@ -233,7 +408,10 @@ TriangulationResult constrained_triangulation(const std::vector<TriangulationPoi
   for (const auto& c : constraints)
     if (handle[c[0]] != handle[c[1]]) cdt.insert_constraint(handle[c[0]], handle[c[1]]);
 
-  if (refinement) Refiner(cdt, *refinement, handle).run();
+  if (refinement) {
+    GapOpener(cdt, *refinement, refinement->min_edge_length).run();
+    Refiner(cdt, *refinement, handle).run();
+  }
 
   TriangulationResult out;
   for (const TriangulationPoint& p : points) out.points.push_back(p.xy);
@@ -242,7 +420,7 @@ TriangulationResult constrained_triangulation(const std::vector<TriangulationPoi
     if (v->info().value != kNone) continue;
     v->info().value = static_cast<std::uint32_t>(out.points.size());
     out.points.push_back(rounded(v->point()));
-    out.added.push_back(TriangulationResult::Added{v->info().on, v->info().interior});
+    out.added.push_back(TriangulationResult::Added{v->info().on, v->info().interior, v->info().pinned});
   }
   out.num_regions = label_regions(cdt);
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {

@@ -32,6 +32,9 @@ struct RefinementRequest {
   std::function<bool(const Point2&)> refine_region;
   // Constraint edges given as frozen (point pairs, any order) are never split.
   std::vector<std::array<std::uint32_t, 2>> frozen;
+  // The local element size at a point (the quadtree's cell size there): how far the points
+  // that open a gap too small to refine go from it. Empty: gaps are left as they are.
+  std::function<double(const Point2&)> local_size;
   double min_angle_deg = 20.0;
   double min_edge_length = 0.0;  // triangles with a shorter edge are left as they are
   std::size_t max_points = 0;    // budget of added points
@@ -42,10 +45,12 @@ struct TriangulationResult {
   // constraints overlap, or by refinement).
   std::vector<Point2> points;
   // Per added point: the two input points of the constraint it was put on (kNone, kNone for
-  // none), and whether refinement put it in a region's interior.
+  // none), whether refinement put it in a region's interior, and whether it opens a gap (it
+  // must stay where it is: smoothing would pull it back towards the gap's sliver).
   struct Added {
     std::array<std::uint32_t, 2> on;
     bool interior;
+    bool pinned;
   };
   std::vector<Added> added;
   std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise

@@ -1,7 +1,9 @@
 // The boundary-fitting guarantee matrix: every bundled and shared corpus input at -s 2..9,
 // alone and with -a 2..5, gives a mesh the library checker accepts: oriented, conforming,
 // closed boundary with one loop per input loop, boundary nodes on the polyline, every sharp
-// feature a node, nothing outside, the domain's area. It also prints the quality table.
+// feature a node, nothing outside, the domain's area; and the quality floors
+// (check_quality_floors: quads' scaled Jacobian >= 0.3, angles >= 15 degrees except in small
+// input angles). It also prints the quad share per input.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -52,6 +54,8 @@ TEST_P(GuaranteeMatrix, EveryLevelGivesAValidFittedMesh) {
     EXPECT_TRUE(check.valid()) << check.problems();
     const QualityReport q = quality_report(r.mesh);
     EXPECT_GT(q.min_jacobian, 0.0);
+    const QualityFloorReport floors = check_quality_floors(r.mesh, domain);
+    EXPECT_TRUE(floors.met()) << floors.problems();
     cells += r.mesh.num_cells();
     quads += q.quads;
     worst_share = std::min(worst_share, double(q.quads) / double(r.mesh.num_cells()));

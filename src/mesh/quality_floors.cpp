@@ -1,0 +1,98 @@
+// The quality floors against the domain's input angles (check_quality_floors).
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "geometry/geometry.hpp"
+#include "mixquad/mesh_check.hpp"
+#include "mixquad/mixquad.hpp"
+
+namespace mixquad {
+namespace {
+
+double corner_angle_deg(const Point2& o, const Point2& a, const Point2& b) {
+  const double ux = a.x - o.x, uy = a.y - o.y, vx = b.x - o.x, vy = b.y - o.y;
+  return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
+}
+
+// The wedge of an input vertex whose angle on the domain side is below twice the floor: the
+// triangle it makes with its two neighbours, and that angle.
+struct SmallInputAngle {
+  Point2 vertex, prev, next;
+  double angle_deg;
+};
+
+std::vector<SmallInputAngle> small_input_angles(const Boundary& b) {
+  std::vector<SmallInputAngle> out;
+  std::vector<std::uint32_t> prev(b.points.size());
+  for (std::uint32_t s = 0; s < b.points.size(); ++s) prev[b.next[s]] = s;
+  for (std::uint32_t v = 0; v < b.points.size(); ++v) {
+    const Point2 o = b.points[v], n = b.points[b.next[v]], p = b.points[prev[v]];
+    // The domain lies left of every loop: its angle at v turns counter-clockwise from the
+    // outgoing edge to the incoming one.
+    double angle = std::atan2(p.y - o.y, p.x - o.x) - std::atan2(n.y - o.y, n.x - o.x);
+    angle = std::fmod(angle * 180.0 / M_PI + 720.0, 360.0);
+    if (angle < 2 * kFloorAngleDeg) out.push_back({o, p, n, angle});
+  }
+  return out;
+}
+
+double cross(const Point2& o, const Point2& a, const Point2& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+// Whether p lies in the wedge's triangle (closed, up to rounding of nodes placed on its edges).
+bool in_wedge(const SmallInputAngle& w, const Point2& p) {
+  const double scale = std::hypot(w.prev.x - w.vertex.x, w.prev.y - w.vertex.y) +
+                       std::hypot(w.next.x - w.vertex.x, w.next.y - w.vertex.y);
+  const double tolerance = 1e-12 * scale * scale;
+  // The domain side of v is counter-clockwise from next to prev: triangle (v, next, prev).
+  return cross(w.vertex, w.next, p) >= -tolerance && cross(w.next, w.prev, p) >= -tolerance &&
+         cross(w.prev, w.vertex, p) >= -tolerance;
+}
+
+// The floor for a corner at p: half the smallest input angle whose wedge holds p, else the
+// global floor.
+double angle_floor_at(const std::vector<SmallInputAngle>& wedges, const Point2& p) {
+  double floor = kFloorAngleDeg;
+  for (const SmallInputAngle& w : wedges)
+    if (0.5 * w.angle_deg < floor && in_wedge(w, p)) floor = 0.5 * w.angle_deg;
+  return floor;
+}
+
+}  // namespace
+
+std::string QualityFloorReport::problems() const {
+  std::ostringstream s;
+  if (low_jacobian_quads)
+    s << low_jacobian_quads << " quads below scaled Jacobian " << kFloorQuadJacobian << " (worst " << worst_quad_jacobian << ") ";
+  if (small_angle_cells) s << small_angle_cells << " cells with an angle below the floor (worst " << worst_angle_deg << " deg)";
+  return s.str();
+}
+
+QualityFloorReport check_quality_floors(const Mesh& mesh, const Domain& domain) {
+  const std::vector<SmallInputAngle> wedges = small_input_angles(domain.geometry().boundary());
+  QualityFloorReport r;
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    if (mesh.cell_type(c) == CellType::Quad) {
+      const double sj = cell_scaled_jacobian(mesh, c);
+      r.worst_quad_jacobian = std::min(r.worst_quad_jacobian, sj);
+      if (sj < kFloorQuadJacobian) ++r.low_jacobian_quads;
+    }
+    const std::uint32_t* n = mesh.cell_begin(c);
+    const std::size_t k = mesh.cell_size(c);
+    auto at = [&](std::size_t j) { return Point2{mesh.xy[2 * n[j % k]], mesh.xy[2 * n[j % k] + 1]}; };
+    bool small = false;
+    for (std::size_t i = 0; i < k; ++i) {
+      const Point2 o = at(i);
+      const double angle = corner_angle_deg(o, at(i + 1), at(i + k - 1));
+      if (angle >= kFloorAngleDeg || angle >= angle_floor_at(wedges, o)) continue;
+      small = true;
+      r.worst_angle_deg = std::min(r.worst_angle_deg, angle);
+    }
+    if (small) ++r.small_angle_cells;
+  }
+  return r;
+}
+
+}  // namespace mixquad

@@ -3,7 +3,7 @@
 // closed boundary with one loop per input loop, boundary nodes on the polyline, every sharp
 // feature a node, nothing outside, the domain's area; and the quality floors
 // (check_quality_floors: quads' scaled Jacobian >= 0.3, angles >= 15 degrees except in small
-// input angles). It also prints the quad share per input.
+// input angles); and at least 30 % quads in every mesh. It prints the quad share per input.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -62,6 +62,9 @@ TEST_P(GuaranteeMatrix, EveryLevelGivesAValidFittedMesh) {
   }
   std::printf("%s: %zu cells, %.1f %% quads, worst mesh %.1f %%\n", file.c_str(), cells, 100.0 * quads / cells,
               100.0 * worst_share);
+  // Quad-dominant: no mesh of the matrix below 30 % quads (the reference's -s meshes have
+  // 26-56 %).
+  EXPECT_GE(worst_share, 0.3);
 }
 
 INSTANTIATE_TEST_SUITE_P(Inputs, GuaranteeMatrix, ::testing::ValuesIn(inputs()),

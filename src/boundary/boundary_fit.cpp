@@ -53,19 +53,23 @@ std::vector<NodeInfo> classify_nodes(const ConformingMesh& cm, const Quadtree& t
   for (std::size_t n = 0; n < info.size(); ++n) {
     std::uint32_t x, y;
     node_lattice_point(cm.node_key[n], x, y);
-    bool simple = true;
-    for (int k = 0; k < 4 && simple; ++k) {
+    bool next_to_inside = false, next_to_outside = false, next_to_crossing = false;
+    for (int k = 0; k < 4; ++k) {
       const std::int64_t leaf = tree.find_leaf(std::int64_t{x} - (k & 1), std::int64_t{y} - (k >> 1));
-      simple = leaf >= 0 && tree.leaves[leaf].location != Location::Crossing;
+      if (leaf < 0) next_to_outside = true;  // a removed quadrant, or beyond the root grid
+      else if (tree.leaves[leaf].location == Location::Crossing) next_to_crossing = true;
+      else next_to_inside = true;
     }
-    if (simple) continue;
+    if (!next_to_crossing && !next_to_outside) continue;
     const Point2 p = node_point(cm.mesh, static_cast<std::uint32_t>(n));
     NodeInfo& i = info[n];
+    // Off the boundary, a corner of an inside leaf is inside and one of a removed quadrant
+    // outside: only nodes amid crossing leaves need the ray test.
     if (g.on_boundary(p)) {
       i.status = NodeStatus::OnBoundary;
       i.nearest = g.closest_point(p);
       i.distance = 0;
-    } else if (g.contains(p)) {
+    } else if (next_to_inside != next_to_outside ? next_to_inside : g.contains(p)) {
       i.nearest = g.closest_point(p);
       i.distance = i.nearest.distance;
     } else {
@@ -106,8 +110,9 @@ bool is_core_cell(const Mesh& m, std::size_t c, const Quadtree& tree, const Geom
   std::vector<std::uint32_t> near;
   g.segments_near_box(box, near);
   if (g.meets_convex_polygon(poly, size, near.data(), near.data() + near.size())) return false;
-  // Untouched, so wholly inside or wholly outside; with every node on the boundary, ask.
-  return any_inside || g.contains(centroid);
+  // Untouched, so wholly inside or wholly outside; with every node on the boundary, the leaf
+  // tells (an inside leaf's cells are inside), else ask.
+  return any_inside || tree.leaves[leaf].location == Location::Inside || g.contains(centroid);
 }
 
 // Edges of exactly one core cell, directed as in that cell (the core on their left).

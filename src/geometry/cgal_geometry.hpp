@@ -175,16 +175,33 @@ void CgalGeometry<K>::check_intersections(const InputPolylines& input) const {
 
 template <class K>
 std::vector<std::pair<std::uint32_t, int>> CgalGeometry<K>::loops_around(const Point_2& p) const {
+  // The ray leaves towards the nearest side of the boundary's box: it crosses fewer segments
+  // (a horizontal ray through a comb of 200 teeth meets 400, a vertical one two).
+  const CGAL::Bbox_3 box = tree_.bbox();
+  const double x = CGAL::to_double(p.x()), y = CGAL::to_double(p.y());
+  const double reach[4] = {box.xmax() - x, x - box.xmin(), box.ymax() - y, y - box.ymin()};
+  const int axis = static_cast<int>(std::min_element(reach, reach + 4) - reach);  // +x, -x, +y, -y
+  constexpr int kDx[4] = {1, -1, 0, 0}, kDy[4] = {0, 0, 1, -1};
   std::vector<std::uint32_t> candidates;
-  tree_.crossing_ray(p, candidates);
+  tree_.crossing_ray(p, kDx[axis], kDy[axis], candidates);
+  // Whether q lies strictly on the left of the ray's line (looking along the ray). Turning the
+  // plane so the ray points towards +x maps "left" to "above"; orientations do not change.
+  auto above = [&](const Point_2& q) {
+    switch (axis) {
+      case 0: return CGAL::compare_y(q, p) == CGAL::LARGER;
+      case 1: return CGAL::compare_y(q, p) == CGAL::SMALLER;
+      case 2: return CGAL::compare_x(q, p) == CGAL::SMALLER;
+      default: return CGAL::compare_x(q, p) == CGAL::LARGER;
+    }
+  };
   std::vector<std::pair<std::uint32_t, int>> parity;  // (loop, crossings)
   for (std::uint32_t s : candidates) {
     const Point_2& a = pts_[s];
     const Point_2& b = pts_[next_[s]];
-    // Half-open rule: a segment counts when it has one end strictly above p's line and the
-    // other on or below it, and it passes to the right of p.
-    const bool a_above = CGAL::compare_y(a, p) == CGAL::LARGER;
-    const bool b_above = CGAL::compare_y(b, p) == CGAL::LARGER;
+    // Half-open rule: a segment counts when it has one end strictly left of the ray's line and
+    // the other on or right of it, and it passes ahead of p.
+    const bool a_above = above(a);
+    const bool b_above = above(b);
     if (a_above == b_above) continue;
     const CGAL::Orientation o = CGAL::orientation(a, b, p);
     if ((b_above && o == CGAL::LEFT_TURN) || (a_above && o == CGAL::RIGHT_TURN))

@@ -49,9 +49,12 @@ class SegmentTree {
     return {Point_2(point.x(), point.y()), static_cast<std::uint32_t>(id - segments_.begin())};
   }
 
-  // Segments that meet the closed ray from p towards +x.
-  void crossing_ray(const Point_2& p, std::vector<std::uint32_t>& out) const {
-    const typename K::Ray_3 query(lift(p), typename K::Vector_3(1, 0, 0));
+  // The box of all segments.
+  CGAL::Bbox_3 bbox() const { return tree_->bbox(); }
+
+  // Segments that meet the closed ray from p along the axis direction (dx, dy).
+  void crossing_ray(const Point_2& p, int dx, int dy, std::vector<std::uint32_t>& out) const {
+    const typename K::Ray_3 query(lift(p), typename K::Vector_3(dx, dy, 0));
     collect(query, out);
   }
 

@@ -119,6 +119,37 @@ std::string kernel_name(const ::testing::TestParamInfo<Kernel>& info) {
   return "epick";
 }
 
+// contains() casts its ray towards the nearest side of the boundary's box: points all over a
+// comb-like domain with holes (every ray direction taken, rays along edges and through
+// vertices) must agree with an independent even-odd count over every segment.
+TEST_P(GeometryOnKernel, ContainsAgreesWithBruteForceInEveryRayDirection) {
+  std::vector<std::vector<Point2>> loops{{{0, 0}, {10, 0}, {10, 3}, {9, 3}, {9, 1}, {8, 1}, {8, 3}, {7, 3}, {7, 1}, {6, 1},
+                                          {6, 3}, {0, 3}}};
+  loops.push_back(square(1, 1, 1, true));
+  loops.push_back(square(3, 1.5, 1, true));
+  const InputPolylines in = make_input(loops);
+  auto g = build(in);
+  auto brute = [&](const Point2& p) {
+    bool inside = false;
+    for (const InputSegment& s : in.segments) {
+      const Point2 a = in.points[s.a], b = in.points[s.b];
+      if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) inside = !inside;
+    }
+    return inside;
+  };
+  int checked = 0;
+  for (int i = 1; i < 100; ++i)
+    for (int j = 1; j < 30; ++j) {
+      const Point2 p{i * 0.1 + 0.013, j * 0.1 + 0.007};  // off every segment and vertex
+      EXPECT_EQ(g->contains(p), brute(p)) << p.x << "," << p.y;
+      ++checked;
+    }
+  // On the lines of edges and vertices (rays running along them), but not on the boundary.
+  for (const Point2& p : {Point2{0.5, 1}, Point2{2.5, 1}, Point2{5.5, 1}, Point2{9.5, 2}, Point2{5, 3 - 1e-9}, Point2{1, 0.5}})
+    EXPECT_EQ(g->contains(p), brute(p)) << p.x << "," << p.y;
+  EXPECT_GT(checked, 2000);
+}
+
 INSTANTIATE_TEST_SUITE_P(Kernels, GeometryOnKernel, ::testing::Values(Kernel::Epick, Kernel::Epeck, Kernel::Fast),
                          kernel_name);
 

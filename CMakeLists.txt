@@ -12,6 +12,13 @@ option(MIXQUAD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MIXQUAD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MIXQUAD_BUILD_EXAMPLES "Build the API example" ON)
 
+option(MIXQUAD_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(MIXQUAD_SANITIZE)
+  # Every undefined behaviour is an error, not a message to scroll past.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")

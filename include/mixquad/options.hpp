@@ -1,8 +1,10 @@
 // Everything a meshing run can be asked to do, with defaults. Only the CLI reads argv.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "mixquad/input.hpp"
@@ -10,6 +12,17 @@
 namespace mixquad {
 
 struct QuadtreeSnapshot;
+
+// Default bound on the mesh size (--max-elements). The largest meshes measured cost about
+// 500 bytes per element at their peak, so 25 million elements stay near 12 GB.
+constexpr std::size_t kDefaultMaxElements = 25'000'000;
+
+// A run that would make a mesh larger than Options::max_elements stops with this error as
+// soon as the quadtree outgrows the bound, before the mesh's memory is spent.
+class ResourceLimitError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 // Which CGAL kernel decides the geometric predicates.
 enum class Kernel {
@@ -73,6 +86,10 @@ struct Options {
   std::vector<SizePoint> size_points;     // --size-at X Y H
   double grading = 0.5;                   // --grading G
   double max_size = 0.0;                  // --max-size H: no quadrant wider (0: no bound)
+
+  // Stop (ResourceLimitError) when the quadtree has more leaves than this: every leaf gives at
+  // least one element.
+  std::size_t max_elements = kDefaultMaxElements;
 
   // Re-meshing (-c FILE.oct): start from this quadtree instead of the root grid, and refine
   // the leaves of the listed elements of its mesh (-l LIST) exactly one level.

@@ -112,6 +112,9 @@ int main(int argc, char** argv) {
   } catch (const mixquad::InputError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
+  } catch (const mixquad::ResourceLimitError& e) {
+    std::cerr << "mixquad: " << request.input << ": " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::invalid_argument& e) {
     std::cerr << "mixquad: " << e.what() << "\n";
     return kExitBadInput;

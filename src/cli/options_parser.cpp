@@ -46,7 +46,9 @@ po::options_description describe_options() {
        "check the mesh before writing (orientation, conformity, fit to the input, features, coverage); "
        "fail with exit 1 if invalid")
       ("report", po::bool_switch(), "print the quality summary: angles, scaled Jacobians, histograms")
-      ("quiet", po::bool_switch(), "print nothing but warnings and errors");
+      ("quiet", po::bool_switch(), "print nothing but warnings and errors")
+      ("max-elements", po::value<std::string>()->value_name("N")->default_value(std::to_string(kDefaultMaxElements)),
+       "stop with an error, before the memory is spent, when the mesh would have more than N elements");
   po::options_description r("Refinement (all combine: a quadrant takes the highest level asked of it)");
   r.add_options()
       ("block,b", po::value<std::string>()->value_name("FILE"),
@@ -190,7 +192,9 @@ Request parse_command_line(int argc, const char* const* argv) {
   const po::options_description description = describe_options();
   po::variables_map vm;
   try {
-    po::store(po::command_line_parser(argc, argv).options(description).run(), vm);
+    // No positional arguments: a stray word is an error, not silently ignored.
+    const po::positional_options_description none;
+    po::store(po::command_line_parser(argc, argv).options(description).positional(none).run(), vm);
     po::notify(vm);
   } catch (const po::error& e) {
     throw UsageError{e.what()};
@@ -227,6 +231,11 @@ Request parse_command_line(int argc, const char* const* argv) {
   r.report = vm["report"].as<bool>();
   r.quiet = vm["quiet"].as<bool>();
   parse_refinement(vm, r);
+  const std::string max_elements = vm["max-elements"].as<std::string>();
+  const double bound = parse_number(max_elements, "--max-elements");
+  if (bound < 1 || bound != std::floor(bound) || bound > 1e15)
+    throw UsageError{"--max-elements " + max_elements + ": give a whole number of elements, at least 1"};
+  r.options.max_elements = static_cast<std::size_t>(bound);
   return r;
 }
 

@@ -169,7 +169,7 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   Quadtree tree = options.start_from ? tree_from_snapshot(*options.start_from, geometry) : make_root_grid(geometry);
   clock.lap("root grid");
   const std::vector<std::unique_ptr<LevelRequest>> requests = all_level_requests(options);
-  RefinementRules rules{options.all_level, options.surface_level, 0, 0, {}};
+  RefinementRules rules{options.all_level, options.surface_level, 0, 0, {}, options.max_elements};
   for (const auto& r : requests) rules.requests.push_back(r.get());
   if (options.fit_boundary) {
     const int requested = std::max(options.all_level, options.surface_level);
@@ -179,6 +179,7 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   refine(tree, geometry, rules);
   clock.lap("refine");
   balance(tree, geometry);
+  if (tree.size() > options.max_elements) throw_mesh_too_large(options.max_elements);
   clock.lap("balance");
   ConformingMesh conforming = conform(tree, options.transitions);
   clock.lap("conform");

@@ -2,6 +2,8 @@
 
 #include "quadtree/subdivide.hpp"
 
+#include <string>
+
 namespace mixquad {
 
 BoundaryComplexity boundary_complexity(const Quadtree& tree, std::size_t leaf, const Boundary& boundary) {
@@ -61,6 +63,9 @@ std::size_t refine_pass(Quadtree& tree, const Geometry& geometry, const Refineme
       continue;
     }
     ++splits;
+    // Checked before the children are made: a level far too deep (-a 20 over a country) stops
+    // here, with memory for the bound only.
+    if (out.size() + (tree.size() - i) + 3 > rules.max_leaves) throw_mesh_too_large(rules.max_leaves);
     classify_children(tree, i, geometry, children);
     for (int k = 0; k < children.count; ++k) {
       const ClassifiedChild& c = children.child[k];
@@ -72,6 +77,11 @@ std::size_t refine_pass(Quadtree& tree, const Geometry& geometry, const Refineme
 }
 
 }  // namespace
+
+void throw_mesh_too_large(std::size_t max_elements) {
+  throw ResourceLimitError("the mesh would have more than " + std::to_string(max_elements) +
+                           " elements (--max-elements): ask for a lower level or raise the bound");
+}
 
 RefineStats refine(Quadtree& tree, const Geometry& geometry, const RefinementRules& rules) {
   RefineStats stats;

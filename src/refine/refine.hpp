@@ -22,6 +22,8 @@ struct RefinementRules {
   int piece_level_cap = 0;
   // The other modes (-b, -r, -w, size field, -l); not owned.
   std::vector<const LevelRequest*> requests;
+  // More leaves than this stop refinement with ResourceLimitError.
+  std::size_t max_leaves = kDefaultMaxElements;
 };
 
 struct BoundaryComplexity {
@@ -36,6 +38,9 @@ struct RefineStats {
   int passes = 0;
   std::size_t splits = 0;
 };
+
+// Throws ResourceLimitError: the mesh would outgrow max_elements.
+[[noreturn]] void throw_mesh_too_large(std::size_t max_elements);
 
 // Splits leaves until every leaf has at least its wanted level; children outside the domain
 // are removed at each level.

@@ -103,6 +103,19 @@ base=$(cells_of "$tmp/first.vtk")
 seq 0 5 $((base - 1)) >"$tmp/list.txt"
 check_finer "-c -l" -c "$tmp/first.oct" -l "$tmp/list.txt"
 
+# Determinism: the same run twice writes the same bytes, in every format.
+for run in 1 2; do
+  "$bin" -p "$a" -a 2 -s 5 -b "$src/data/refinement/a_blocks.reg" -u "$tmp/det$run" -v -x --msh41 -o -m -i -g --vtu --medit -q --quiet
+done
+for ext in vtk msh off m3d mvm gmf vtu mesh oct; do
+  if cmp -s "$tmp/det1.$ext" "$tmp/det2.$ext"; then pass; else fail "determinism" "two runs wrote different .$ext files"; fi
+done
+
+# A failed run leaves an existing output alone (outputs are renamed into place).
+echo "precious" >"$tmp/keep.vtk"
+"$bin" -p "$a" -s 3 -b "$src/data/bad_refinement/word_level.reg" -u "$tmp/keep" >/dev/null 2>&1
+if [ "$(cat "$tmp/keep.vtk")" = precious ] && [ ! -e "$tmp/keep.oct" ]; then pass; else fail "failed run" "touched an existing output"; fi
+
 # --- 3. bad refinement inputs ----------------------------------------------------------------
 "$bin" -p "$a" -s 3 -u "$tmp/good" --quiet
 for f in "$src"/data/bad_refinement/*; do

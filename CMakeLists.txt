@@ -54,6 +54,7 @@ add_library(mixquad
   src/io/medit_writer.cpp
   src/quality/quality.cpp
   src/geometry/geometry.cpp
+  src/geometry/verifying_geometry.cpp
   src/geometry/geometry_epick.cpp
   src/geometry/geometry_epeck.cpp
   src/geometry/geometry_fast.cpp

@@ -14,6 +14,7 @@ add_executable(mixquad_tests
   boundary/test_band_parts.cpp
   refine/test_refinement_modes.cpp
   property/test_random_domains.cpp
+  robustness/test_robustness.cpp
 )
 target_include_directories(mixquad_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(mixquad_tests PRIVATE mixquad GTest::gtest GTest::gtest_main)

@@ -53,11 +53,18 @@ struct StageTime {
   double seconds = 0.0;
 };
 
+// One kind of geometric decision in one stage, checked by --verify-predicates.
+struct PredicateCheck {
+  std::string stage, query;
+  std::size_t calls = 0, disagreements = 0;
+};
+
 struct MeshStats {
   std::size_t leaves = 0;
   int max_level = 0;
   std::size_t quads = 0, triangles = 0, polygons = 0;
   std::vector<StageTime> stages;  // in pipeline order
+  std::vector<PredicateCheck> predicate_checks;  // with Options::verify_predicates
   double total_seconds() const;
 };
 

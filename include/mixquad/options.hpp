@@ -87,6 +87,10 @@ struct Options {
   double grading = 0.5;                   // --grading G
   double max_size = 0.0;                  // --max-size H: no quadrant wider (0: no bound)
 
+  // --verify-predicates: answer every geometric query of the pipeline with the kernel and
+  // again with exact arithmetic, and count the disagreements (MeshStats::predicate_checks).
+  bool verify_predicates = false;
+
   // Stop (ResourceLimitError) when the quadtree has more leaves than this: every leaf gives at
   // least one element.
   std::size_t max_elements = kDefaultMaxElements;

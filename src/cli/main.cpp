@@ -39,6 +39,16 @@ void print_summary(const mixquad::cli::Request& request, const mixquad::Domain& 
   for (const std::string& f : written) std::printf("  wrote     %s\n", f.c_str());
 }
 
+// The --verify-predicates table: per stage and kind of decision, calls and disagreements.
+void print_predicate_checks(const mixquad::MeshStats& s) {
+  std::size_t calls = 0, disagreements = 0;
+  for (const mixquad::PredicateCheck& c : s.predicate_checks) calls += c.calls, disagreements += c.disagreements;
+  std::printf("predicates %zu decisions checked against exact arithmetic, %zu disagreed\n", calls, disagreements);
+  std::printf("  %-14s %-26s %12s %10s\n", "stage", "decision", "calls", "disagreed");
+  for (const mixquad::PredicateCheck& c : s.predicate_checks)
+    std::printf("  %-14s %-26s %12zu %10zu\n", c.stage.c_str(), c.query.c_str(), c.calls, c.disagreements);
+}
+
 // Reads the files the refinement options name into the options (errors name the file).
 void load_refinement_inputs(const mixquad::cli::Request& request, mixquad::Options& options) {
   if (!request.block_file.empty()) options.blocks = mixquad::read_block_file(request.block_file);
@@ -91,6 +101,7 @@ int run(const mixquad::cli::Request& request) {
     mixquad::write_quadtree_file(result.quadtree, written.back());
   }
   if (!request.quiet) print_summary(request, domain, result, read_seconds, written);
+  if (options.verify_predicates) print_predicate_checks(result.stats);
   if (request.report) std::fputs(mixquad::format_quality_report(mixquad::quality_report(result.mesh)).c_str(), stdout);
   return 0;
 }

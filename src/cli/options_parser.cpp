@@ -46,6 +46,8 @@ po::options_description describe_options() {
        "check the mesh before writing (orientation, conformity, fit to the input, features, coverage); "
        "fail with exit 1 if invalid")
       ("report", po::bool_switch(), "print the quality summary: angles, scaled Jacobians, histograms")
+      ("verify-predicates", po::bool_switch(),
+       "decide every geometric query with the kernel and with exact arithmetic; report disagreements per stage")
       ("quiet", po::bool_switch(), "print nothing but warnings and errors")
       ("max-elements", po::value<std::string>()->value_name("N")->default_value(std::to_string(kDefaultMaxElements)),
        "stop with an error, before the memory is spent, when the mesh would have more than N elements");
@@ -223,6 +225,7 @@ Request parse_command_line(int argc, const char* const* argv) {
   r.options.features = FeatureAngles{180.0 - feature, 180.0 + feature};
   r.options.fit_boundary = !vm["staircase"].as<bool>();
   r.options.smooth = !vm["no-smooth"].as<bool>();
+  r.options.verify_predicates = vm["verify-predicates"].as<bool>();
   r.write_svg = vm["svg"].as<bool>();
   r.formats = parse_formats(vm);
   if (r.formats.empty() && !r.write_svg) r.formats.push_back(MeshFormat::Vtk);

@@ -79,6 +79,10 @@ class Geometry {
   std::vector<std::string> warnings_;
 };
 
+// The exact orientation of (a, b, c) on the input doubles: +1 left turn, -1 right turn, 0
+// collinear (CGAL's filtered exact predicate), for the checkers outside the geometry layer.
+int exact_orientation(const Point2& a, const Point2& b, const Point2& c);
+
 // A shape refinement asks about (-r region, -w drawing): which quadrant boxes it meets.
 class RefinementShape {
  public:

@@ -17,4 +17,9 @@ std::unique_ptr<RefinementShape> make_drawing_shape_epick(const std::vector<std:
   return std::make_unique<DrawingShape<EpickKernel>>(segments);
 }
 
+int exact_orientation(const Point2& a, const Point2& b, const Point2& c) {
+  using P = EpickKernel::Point_2;
+  return static_cast<int>(CGAL::orientation(P(a.x, a.y), P(b.x, b.y), P(c.x, c.y)));
+}
+
 }  // namespace mixquad

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "geometry/geometry.hpp"
 #include "mixquad/quality.hpp"
 
 namespace mixquad {
@@ -79,8 +80,13 @@ std::size_t count_hanging_nodes(const Mesh& mesh, const std::vector<std::array<s
           if (v == e[0] || v == e[1]) continue;
           const double* p = &mesh.xy[2 * v];
           const double t = ((p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1])) / len2;
-          if (t <= 0 || t >= 1) continue;
-          if (std::abs(cross(a, b, p)) <= 1e-12 * len2) ++hanging;
+          if (t <= 0 || t >= 1 || std::abs(cross(a, b, p)) > 1e-12 * len2) continue;
+          // Near the edge: on it only if exactly collinear (a slit a few ulps wide puts nodes
+          // within any tolerance of the far side's edges) and strictly between its ends.
+          const Point2 pa{a[0], a[1]}, pb{b[0], b[1]}, pp{p[0], p[1]};
+          const bool between = std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0]) &&
+                               std::min(a[1], b[1]) <= p[1] && p[1] <= std::max(a[1], b[1]);
+          if (between && exact_orientation(pa, pb, pp) == 0) ++hanging;
         }
   }
   return hanging;

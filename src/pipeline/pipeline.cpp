@@ -12,6 +12,7 @@
 #include "boundary/boundary_fit.hpp"
 #include "conform/conform.hpp"
 #include "geometry/geometry.hpp"
+#include "geometry/verifying_geometry.hpp"
 #include "mixquad/mixquad.hpp"
 #include "quadtree/subdivide.hpp"
 #include "refine/level_requests.hpp"
@@ -98,6 +99,16 @@ void count_cells(const Mesh& mesh, MeshStats& stats) {
   }
 }
 
+// The domain again on exact arithmetic; a domain Epeck rejects leaves nothing to compare.
+std::unique_ptr<VerifyingGeometry> make_verifier(const Domain& domain, const Options& options) {
+  std::unique_ptr<Geometry> exact;
+  try {
+    exact = make_geometry(domain.input(), Kernel::Epeck, options.features);
+  } catch (const InputError&) {
+  }
+  return std::make_unique<VerifyingGeometry>(domain.geometry(), std::move(exact));
+}
+
 Quadtree tree_from_snapshot(const QuadtreeSnapshot& s, const Geometry& geometry) {
   const Lattice lattice{s.origin_x, s.origin_y, s.root_size, s.roots_x, s.roots_y};
   std::vector<Quadrant> leaves;
@@ -162,9 +173,14 @@ QuadtreeSnapshot snapshot_of(const Quadtree& tree, const Mesh& mesh) {
 MeshResult generate_mesh(const Domain& domain, const Options& options) {
   check_level("-a", options.all_level);
   check_level("-s", options.surface_level);
-  const Geometry& geometry = domain.geometry();
+  const std::unique_ptr<VerifyingGeometry> verifier = options.verify_predicates ? make_verifier(domain, options) : nullptr;
+  const Geometry& geometry = verifier ? *verifier : domain.geometry();
+  auto enter = [&](const char* stage) {
+    if (verifier) verifier->enter_stage(stage);
+  };
   MeshResult result;
   StageClock clock(result.stats.stages);
+  enter("root grid");
 
   Quadtree tree = options.start_from ? tree_from_snapshot(*options.start_from, geometry) : make_root_grid(geometry);
   clock.lap("root grid");
@@ -176,14 +192,17 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
     rules.feature_level_cap = std::min(kMaxDepth, requested + options.feature_extra_levels);
     rules.piece_level_cap = std::min(kMaxDepth, requested + options.piece_extra_levels);
   }
+  enter("refine");
   refine(tree, geometry, rules);
   clock.lap("refine");
+  enter("balance");
   balance(tree, geometry);
   if (tree.size() > options.max_elements) throw_mesh_too_large(options.max_elements);
   clock.lap("balance");
   ConformingMesh conforming = conform(tree, options.transitions);
   clock.lap("conform");
   if (options.fit_boundary) {
+    enter("fit boundary");
     FittedMesh fitted = fit_boundary(conforming, tree, geometry, BoundaryFitOptions{});
     clock.lap("fit boundary");
     // Smooth the band's triangles, pair them into quads, smooth again.
@@ -198,6 +217,9 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   }
 
   result.quadtree = snapshot_of(tree, result.mesh);
+  if (verifier)
+    for (const PredicateTally& t : verifier->tallies())
+      result.stats.predicate_checks.push_back({t.stage, t.query, t.calls, t.disagreements});
   result.stats.leaves = tree.size();
   result.stats.max_level = tree.max_level();
   count_cells(result.mesh, result.stats);

@@ -64,7 +64,7 @@ void load_refinement_inputs(const mixquad::cli::Request& request, mixquad::Optio
 int run(const mixquad::cli::Request& request) {
   if (access(directory_of(request.output_base).c_str(), W_OK) != 0) {
     std::cerr << "mixquad: cannot write to '" << directory_of(request.output_base)
-              << "' (output folder missing or not writable)\n";
+              << "' (output folder missing or not writable; see mixquad --help for -u)\n";
     return kExitBadInput;
   }
   const auto t0 = std::chrono::steady_clock::now();

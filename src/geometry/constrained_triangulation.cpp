@@ -110,8 +110,7 @@ double angle_between_deg(const Vec& a, const Vec& b) {
 // the triangles pair into long rectangles) nothing is added.
 class GapOpener {
  public:
-  GapOpener(Cdt& cdt, const RefinementRequest& request, double min_edge_length)
-      : cdt_(cdt), request_(request), min_edge_length_(min_edge_length) {}
+  GapOpener(Cdt& cdt, const RefinementRequest& request) : cdt_(cdt), request_(request) {}
 
   void run() {
     if (!request_.local_size) return;
@@ -120,8 +119,7 @@ class GapOpener {
     for (auto e = cdt_.finite_edges_begin(); e != cdt_.finite_edges_end(); ++e) {
       if (cdt_.is_constrained(*e)) continue;
       const Cdt::Vertex_handle a = e->first->vertex(Cdt::cw(e->second)), b = e->first->vertex(Cdt::ccw(e->second));
-      const Point2 pa = rounded(a->point()), pb = rounded(b->point());
-      if (std::hypot(pb.x - pa.x, pb.y - pa.y) >= min_edge_length_ || !on_wall(a) || !on_wall(b)) continue;
+      if (edge_length(*e) >= request_.min_edge_length || walls(a).empty() || walls(b).empty()) continue;
       for (const Cdt::Face_handle f : {e->first, e->first->neighbor(e->second)}) {
         if (cdt_.is_infinite(f) || !selected[f->info()]) continue;
         const Cdt::Vertex_handle apex = f->vertex(3 - f->index(a) - f->index(b));
@@ -137,14 +135,6 @@ class GapOpener {
     K::Point_2 point;
     Cdt::Vertex_handle from, wall_end;
   };
-
-  bool on_wall(Cdt::Vertex_handle v) const {
-    auto edges = cdt_.incident_edges(v), end = edges;
-    do {
-      if (!cdt_.is_infinite(*edges) && cdt_.is_constrained(*edges)) return true;
-    } while (++edges != end);
-    return false;
-  }
 
   // Constraint edges at v as (direction, far end).
   std::vector<std::pair<Vec, Cdt::Vertex_handle>> walls(Cdt::Vertex_handle v) const {
@@ -234,7 +224,6 @@ class GapOpener {
 
   Cdt& cdt_;
   const RefinementRequest& request_;
-  double min_edge_length_;
 };
 
 // Height of the apex of an isosceles triangle with a 30-degree apex angle over a unit base.
@@ -409,7 +398,7 @@ TriangulationResult constrained_triangulation(const std::vector<TriangulationPoi
     if (handle[c[0]] != handle[c[1]]) cdt.insert_constraint(handle[c[0]], handle[c[1]]);
 
   if (refinement) {
-    GapOpener(cdt, *refinement, refinement->min_edge_length).run();
+    GapOpener(cdt, *refinement).run();
     Refiner(cdt, *refinement, handle).run();
   }
 

@@ -57,25 +57,23 @@ void VerifyingGeometry::segments_near_box(const Box& box, std::vector<std::uint3
 
 void VerifyingGeometry::filter_segments_in_open_box(const Box& box, const std::uint32_t* first,
                                                     const std::uint32_t* last, std::vector<std::uint32_t>& out) const {
-  const std::size_t begin = out.size();
-  chosen_.filter_segments_in_open_box(box, first, last, out);
-  if (!exact_) return;
-  scratch_.clear();
-  exact_->filter_segments_in_open_box(box, first, last, scratch_);
-  count("segment meets open box", std::equal(out.begin() + static_cast<std::ptrdiff_t>(begin), out.end(),
-                                             scratch_.begin(), scratch_.end()));
+  compare_filter("segment meets open box", &Geometry::filter_segments_in_open_box, box, first, last, out);
 }
 
 void VerifyingGeometry::filter_segments_meeting_closed_box(const Box& box, const std::uint32_t* first,
                                                            const std::uint32_t* last,
                                                            std::vector<std::uint32_t>& out) const {
+  compare_filter("segment meets closed box", &Geometry::filter_segments_meeting_closed_box, box, first, last, out);
+}
+
+void VerifyingGeometry::compare_filter(const char* query, Filter filter, const Box& box, const std::uint32_t* first,
+                                       const std::uint32_t* last, std::vector<std::uint32_t>& out) const {
   const std::size_t begin = out.size();
-  chosen_.filter_segments_meeting_closed_box(box, first, last, out);
+  (chosen_.*filter)(box, first, last, out);
   if (!exact_) return;
   scratch_.clear();
-  exact_->filter_segments_meeting_closed_box(box, first, last, scratch_);
-  count("segment meets closed box", std::equal(out.begin() + static_cast<std::ptrdiff_t>(begin), out.end(),
-                                               scratch_.begin(), scratch_.end()));
+  (exact_.get()->*filter)(box, first, last, scratch_);
+  count(query, std::equal(out.begin() + static_cast<std::ptrdiff_t>(begin), out.end(), scratch_.begin(), scratch_.end()));
 }
 
 bool VerifyingGeometry::contains(const Point2& p) const {

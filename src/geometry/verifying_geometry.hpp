@@ -43,6 +43,11 @@ class VerifyingGeometry final : public Geometry {
 
  private:
   void count(const char* query, bool agree) const;
+  // The filters keep the candidates' order, so the two answers compare as sequences.
+  using Filter = void (Geometry::*)(const Box&, const std::uint32_t*, const std::uint32_t*,
+                                    std::vector<std::uint32_t>&) const;
+  void compare_filter(const char* query, Filter filter, const Box& box, const std::uint32_t* first,
+                      const std::uint32_t* last, std::vector<std::uint32_t>& out) const;
 
   const Geometry& chosen_;
   std::unique_ptr<Geometry> exact_;  // null: nothing to compare with

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 #include <utility>
 
 #include "geometry/box_predicates.hpp"
@@ -410,10 +411,21 @@ void CgalGeometry<K>::filter_segments_in_open_box(const Box& box, const std::uin
 
 template <class K>
 ClosestPoint CgalGeometry<K>::closest_point(const Point2& p) const {
-  const auto [point, segment] = tree_.closest_point(Point_2(p.x, p.y));
+  const Point_2 q(p.x, p.y);
+  const auto [nearest, segment] = tree_.closest_point(q);
   ClosestPoint c;
-  c.point = Point2{CGAL::to_double(point.x()), CGAL::to_double(point.y())};
+  c.point = nearest;
   c.segment = segment;
+  if constexpr (!std::is_same_v<typename K::FT, double>) {
+    // Exact constructions: the foot of the perpendicular on the chosen segment, computed
+    // exactly and rounded once.
+    const Point_2& a = pts_[segment];
+    const Point_2& b = pts_[next_[segment]];
+    const typename K::Vector_2 ab = b - a;
+    const typename K::FT t = ((q - a) * ab) / ab.squared_length();
+    const Point_2 foot = t <= 0 ? a : t >= 1 ? b : a + t * ab;
+    c.point = Point2{CGAL::to_double(foot.x()), CGAL::to_double(foot.y())};
+  }
   c.distance = std::hypot(c.point.x - p.x, c.point.y - p.y);
   return c;
 }

@@ -2,17 +2,25 @@
 // segments are lifted to the plane z = 0; this header is the one place that knows. Queries
 // return candidate segment indices (a superset of the exact answer); callers decide with 2D
 // predicates.
+//
+// The tree lives on doubles even for an exact-construction kernel: every segment end is an
+// input point (a double), so its lifted copy is exact and the box and ray culling decide the
+// same as on exact numbers, without a lazy-exact number per node and per query.
 #pragma once
 
 #include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <cstdint>
 #include <iterator>
 #include <memory>
+#include <type_traits>
 #include <utility>
 #include <vector>
+
+#include "mixquad/input.hpp"
 
 namespace mixquad {
 
@@ -39,14 +47,14 @@ class SegmentTree {
 
   // Segments whose closed bounding boxes meet the closed box b.
   void overlapping(const CGAL::Bbox_2& b, std::vector<std::uint32_t>& out) const {
-    const typename K::Iso_cuboid_3 query(Point_3(b.xmin(), b.ymin(), -1), Point_3(b.xmax(), b.ymax(), 1));
+    const typename CullKernel::Iso_cuboid_3 query(Point_3(b.xmin(), b.ymin(), -1), Point_3(b.xmax(), b.ymax(), 1));
     collect(query, out);
   }
 
-  // The point of the segments nearest to p, and its segment.
-  std::pair<Point_2, std::uint32_t> closest_point(const Point_2& p) const {
+  // The segment nearest to p and the nearest point on it, both found in double precision.
+  std::pair<Point2, std::uint32_t> closest_point(const Point_2& p) const {
     const auto [point, id] = tree_->closest_point_and_primitive(lift(p));
-    return {Point_2(point.x(), point.y()), static_cast<std::uint32_t>(id - segments_.begin())};
+    return {Point2{point.x(), point.y()}, static_cast<std::uint32_t>(id - segments_.begin())};
   }
 
   // The box of all segments.
@@ -54,18 +62,20 @@ class SegmentTree {
 
   // Segments that meet the closed ray from p along the axis direction (dx, dy).
   void crossing_ray(const Point_2& p, int dx, int dy, std::vector<std::uint32_t>& out) const {
-    const typename K::Ray_3 query(lift(p), typename K::Vector_3(dx, dy, 0));
+    const typename CullKernel::Ray_3 query(lift(p), typename CullKernel::Vector_3(dx, dy, 0));
     collect(query, out);
   }
 
  private:
-  using Point_3 = typename K::Point_3;
-  using Segment_3 = typename K::Segment_3;
+  // A kernel on doubles culls on itself (plain doubles stay plain for the fast kernel).
+  using CullKernel = std::conditional_t<std::is_same_v<typename K::FT, double>, K, CGAL::Epick>;
+  using Point_3 = typename CullKernel::Point_3;
+  using Segment_3 = typename CullKernel::Segment_3;
   using Iterator = typename std::vector<Segment_3>::const_iterator;
-  using Primitive = CGAL::AABB_segment_primitive<K, Iterator>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  using Primitive = CGAL::AABB_segment_primitive<CullKernel, Iterator>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<CullKernel, Primitive>>;
 
-  static Point_3 lift(const Point_2& p) { return Point_3(p.x(), p.y(), 0); }
+  static Point_3 lift(const Point_2& p) { return Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), 0); }
   void build_tree() {
     tree_ = std::make_unique<Tree>(segments_.begin(), segments_.end());
     tree_->build();

@@ -87,12 +87,9 @@ void register_cases() {
   }
 }
 
+// Registered before main runs (static initialisation), so BENCHMARK_MAIN sees the cases.
+const bool registered = (register_cases(), true);
+
 }  // namespace
 
-int main(int argc, char** argv) {
-  register_cases();
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+BENCHMARK_MAIN();

@@ -4,8 +4,9 @@
 // predicates.
 //
 // The tree lives on doubles even for an exact-construction kernel: every segment end is an
-// input point (a double), so its lifted copy is exact and the box and ray culling decide the
-// same as on exact numbers, without a lazy-exact number per node and per query.
+// input point (a double), so its lifted copy and its bounding box are exact, and culling by
+// bounding boxes gives the same candidates as on exact numbers, without a lazy-exact number
+// per node and per query. Only the nearest-point search computes (in double precision).
 #pragma once
 
 #include <CGAL/AABB_segment_primitive.h>
@@ -13,8 +14,8 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <algorithm>
 #include <cstdint>
-#include <iterator>
 #include <memory>
 #include <type_traits>
 #include <utility>
@@ -47,8 +48,7 @@ class SegmentTree {
 
   // Segments whose closed bounding boxes meet the closed box b.
   void overlapping(const CGAL::Bbox_2& b, std::vector<std::uint32_t>& out) const {
-    const typename CullKernel::Iso_cuboid_3 query(Point_3(b.xmin(), b.ymin(), -1), Point_3(b.xmax(), b.ymax(), 1));
-    collect(query, out);
+    collect(CGAL::Bbox_3(b.xmin(), b.ymin(), 0, b.xmax(), b.ymax(), 0), out);
   }
 
   // The segment nearest to p and the nearest point on it, both found in double precision.
@@ -60,10 +60,14 @@ class SegmentTree {
   // The box of all segments.
   CGAL::Bbox_3 bbox() const { return tree_->bbox(); }
 
-  // Segments that meet the closed ray from p along the axis direction (dx, dy).
+  // Segments whose bounding boxes meet the closed ray from p along the axis direction (dx, dy):
+  // within the tree's box, that ray is a flat box from p to the far side.
   void crossing_ray(const Point_2& p, int dx, int dy, std::vector<std::uint32_t>& out) const {
-    const typename CullKernel::Ray_3 query(lift(p), typename CullKernel::Vector_3(dx, dy, 0));
-    collect(query, out);
+    const double x = CGAL::to_double(p.x()), y = CGAL::to_double(p.y());
+    const CGAL::Bbox_3 all = bbox();
+    const double x_far = dx > 0 ? std::max(x, all.xmax()) : dx < 0 ? std::min(x, all.xmin()) : x;
+    const double y_far = dy > 0 ? std::max(y, all.ymax()) : dy < 0 ? std::min(y, all.ymin()) : y;
+    collect(CGAL::Bbox_3(std::min(x, x_far), std::min(y, y_far), 0, std::max(x, x_far), std::max(y, y_far), 0), out);
   }
 
  private:
@@ -81,16 +85,29 @@ class SegmentTree {
     tree_->build();
   }
 
-  template <class Query>
-  void collect(const Query& query, std::vector<std::uint32_t>& out) const {
-    hits_.clear();
-    tree_->all_intersected_primitives(query, std::back_inserter(hits_));
-    for (Iterator it : hits_) out.push_back(static_cast<std::uint32_t>(it - segments_.begin()));
+  // Box overlap tests only: on the segments' double coordinates they are exact comparisons,
+  // whatever the kernel (CGAL's listing traversal would test each segment against the query
+  // with the kernel's filtered constructions).
+  struct BoxLister {
+    const CGAL::Bbox_3& query;
+    const std::vector<Segment_3>& segments;
+    std::vector<std::uint32_t>& out;
+    constexpr bool go_further() const { return true; }
+    void intersection(const CGAL::Bbox_3&, const Primitive& p) {
+      if (CGAL::do_overlap(query, p.datum().bbox())) out.push_back(static_cast<std::uint32_t>(p.id() - segments.begin()));
+    }
+    template <class Node>
+    bool do_intersect(const CGAL::Bbox_3&, const Node& node) const {
+      return CGAL::do_overlap(query, node.bbox());
+    }
+  };
+  void collect(const CGAL::Bbox_3& query, std::vector<std::uint32_t>& out) const {
+    BoxLister lister{query, segments_, out};
+    tree_->traversal(query, lister);
   }
 
   std::vector<Segment_3> segments_;
   std::unique_ptr<Tree> tree_;
-  mutable std::vector<Iterator> hits_;  // scratch; queries are not concurrent
 };
 
 }  // namespace mixquad

@@ -1,0 +1,131 @@
+// Per-stage times of the pipeline for each geometry kernel: the exact vs. fast predicates
+// comparison. Cases are named KERNEL/INPUT/LEVELS; each reports its stages as counters (seconds
+// per run, so the repetitions' median is the median stage time), its real time is the whole
+// run: domain build, meshing, writing.
+//   stages      domain (read, validate, AABB tree), root grid (classify the root cells),
+//               refine (split, classifying each child), balance, conform (closure), fit
+//               boundary, smooth, write (legacy VTK)
+//   classify    a separate case: classify the final quadtree's leaves from scratch, as
+//               re-meshing from NAME.oct does (the point-in-domain and segment/box predicates)
+//   mixquad_bench_stages [--benchmark_filter=...]      (see benchmarks/kernel_table.py)
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "mixquad/mixquad.hpp"
+#include "quadtree/subdivide.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+std::string input_path(const std::string& name) {
+  const std::filesystem::path bundled = std::filesystem::path(MIXQUAD_SOURCE_DIR) / "data" / name;
+  if (std::filesystem::exists(bundled)) return bundled.string();
+  return (std::filesystem::path(MIXQUAD_SOURCE_DIR) / ".." / "shared" / "data" / "corpus" / name).string();
+}
+
+struct Case {
+  std::string input;  // file name under data/ or the shared corpus
+  int all_level, surface_level;
+};
+
+struct KernelName {
+  mixquad::Kernel kernel;
+  const char* name;
+};
+
+mixquad::Options options_for(const Case& c, mixquad::Kernel kernel) {
+  mixquad::Options options;
+  options.all_level = c.all_level;
+  options.surface_level = c.surface_level;
+  options.kernel = kernel;
+  return options;
+}
+
+// One run: build the domain, mesh, write; every stage's seconds are added to `totals`.
+void run_once(const mixquad::InputPolylines& input, const mixquad::Options& options, const std::string& out,
+              std::vector<std::pair<std::string, double>>& totals) {
+  auto add = [&totals](const std::string& stage, double s) {
+    for (auto& [name, t] : totals)
+      if (name == stage) {
+        t += s;
+        return;
+      }
+    totals.emplace_back(stage, s);
+  };
+  auto start = Clock::now();
+  const mixquad::Domain domain = mixquad::Domain::from_polylines(input, options);
+  add("domain", seconds_since(start));
+  const mixquad::MeshResult result = mixquad::generate_mesh(domain, options);
+  for (const mixquad::StageTime& s : result.stats.stages) add(s.stage, s.seconds);
+  start = Clock::now();
+  mixquad::write_mesh(result.mesh, mixquad::MeshFormat::Vtk, out);
+  add("write", seconds_since(start));
+}
+
+void bench_stages(benchmark::State& state, const Case& c, mixquad::Kernel kernel) {
+  const std::string file = input_path(c.input);
+  if (!std::filesystem::exists(file)) return state.SkipWithError(("missing input " + file).c_str());
+  const mixquad::InputPolylines input = mixquad::read_input(file);
+  const mixquad::Options options = options_for(c, kernel);
+  const std::string out = (std::filesystem::temp_directory_path() / "mixquad_bench_stages.vtk").string();
+  std::vector<std::pair<std::string, double>> totals;
+  for (auto _ : state) run_once(input, options, out, totals);
+  std::remove(out.c_str());
+  for (const auto& [stage, t] : totals) state.counters[stage] = benchmark::Counter(t, benchmark::Counter::kAvgIterations);
+}
+
+void bench_classify(benchmark::State& state, const Case& c, mixquad::Kernel kernel) {
+  const std::string file = input_path(c.input);
+  if (!std::filesystem::exists(file)) return state.SkipWithError(("missing input " + file).c_str());
+  const mixquad::Options options = options_for(c, kernel);
+  const mixquad::Domain domain = mixquad::Domain::from_file(file, options);
+  const mixquad::QuadtreeSnapshot s = mixquad::generate_mesh(domain, options).quadtree;
+  const mixquad::Lattice lattice{s.origin_x, s.origin_y, s.root_size, s.roots_x, s.roots_y};
+  std::vector<mixquad::Quadrant> leaves;
+  for (const mixquad::QuadtreeLeaf& l : s.leaves) leaves.push_back(mixquad::Quadrant{l.x, l.y, l.level, mixquad::Location::Inside});
+  for (auto _ : state) benchmark::DoNotOptimize(mixquad::tree_from_leaves(lattice, leaves, domain.geometry()));
+  state.counters["leaves"] = static_cast<double>(leaves.size());
+}
+
+std::string levels_label(const Case& c) {
+  return (c.all_level ? "a" + std::to_string(c.all_level) : std::string()) + "s" + std::to_string(c.surface_level);
+}
+
+void register_cases() {
+  // A glyph, a country outline and a large synthetic input, each at a coarse and a fine level.
+  const Case cases[] = {
+      {"glyph_A_dejavusans.poly", 0, 6},  {"glyph_A_dejavusans.poly", 0, 9},
+      {"geo_switzerland_50m.poly", 0, 6}, {"geo_switzerland_50m.poly", 5, 9},
+      {"syn_noisy_circle_100k.poly", 0, 6}, {"syn_noisy_circle_100k.poly", 0, 8},
+  };
+  const KernelName kernels[] = {
+      {mixquad::Kernel::Fast, "fast"}, {mixquad::Kernel::Epick, "epick"}, {mixquad::Kernel::Epeck, "epeck"}};
+  for (const Case& c : cases) {
+    const std::string stem = std::filesystem::path(c.input).stem().string() + "/" + levels_label(c);
+    for (const KernelName& k : kernels) {
+      benchmark::RegisterBenchmark(("stages/" + std::string(k.name) + "/" + stem).c_str(),
+                                   [c, k](benchmark::State& s) { bench_stages(s, c, k.kernel); })
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+      benchmark::RegisterBenchmark(("classify/" + std::string(k.name) + "/" + stem).c_str(),
+                                   [c, k](benchmark::State& s) { bench_classify(s, c, k.kernel); })
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
+  }
+}
+
+// Registered before main runs (static initialisation), so BENCHMARK_MAIN sees the cases.
+const bool registered = (register_cases(), true);
+
+}  // namespace
+
+BENCHMARK_MAIN();

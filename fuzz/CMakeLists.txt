@@ -1,11 +1,25 @@
-# libFuzzer targets (clang only): one per reader and one for the whole pipeline.
-# Configure with CXX=clang++ and -DMIXQUAD_FUZZ=ON; scripts/fuzz.sh does it and runs them.
+# Fuzz targets: one per reader and one for the whole pipeline.
+# - With -DMIXQUAD_FUZZ=ON and CXX=clang++: libFuzzer executables fuzz_TARGET (scripts/fuzz.sh
+#   configures, builds and runs them).
+# - In the test build: fuzz_replay_TARGET, the same target with a plain main that replays the
+#   committed corpus fuzz/corpus/TARGET/ as a CTest test (fuzz_corpus_TARGET).
+function(mixquad_fuzz_target name source)
+  if(MIXQUAD_FUZZ)
+    add_executable(fuzz_${name} ${source})
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    set(target fuzz_${name})
+  else()
+    add_executable(fuzz_replay_${name} ${source} replay_main.cpp)
+    add_test(NAME fuzz_corpus_${name} COMMAND fuzz_replay_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+    set(target fuzz_replay_${name})
+  endif()
+  target_link_libraries(${target} PRIVATE mixquad)
+  if(ARGN)
+    target_compile_definitions(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+
 foreach(ext poly mdl off reg oct txt)
-  add_executable(fuzz_${ext} fuzz_reader.cpp)
-  target_compile_definitions(fuzz_${ext} PRIVATE MIXQUAD_FUZZ_EXTENSION="${ext}")
-  target_link_libraries(fuzz_${ext} PRIVATE mixquad)
-  target_link_options(fuzz_${ext} PRIVATE -fsanitize=fuzzer)
+  mixquad_fuzz_target(${ext} fuzz_reader.cpp MIXQUAD_FUZZ_EXTENSION="${ext}")
 endforeach()
-add_executable(fuzz_pipeline fuzz_pipeline.cpp)
-target_link_libraries(fuzz_pipeline PRIVATE mixquad)
-target_link_options(fuzz_pipeline PRIVATE -fsanitize=fuzzer)
+mixquad_fuzz_target(pipeline fuzz_pipeline.cpp)

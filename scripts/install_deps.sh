@@ -11,6 +11,8 @@ packages=(
   python3 python3-numpy python3-meshio python3-shapely librsvg2-bin
   # Gmsh opens the .msh and .mesh files in the format tests.
   gmsh
+  # clang 14 and its libFuzzer runtime for the fuzz targets (scripts/fuzz.sh).
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -25,6 +25,10 @@ struct VertexIndex {
   std::array<std::uint32_t, 2> on{kNone, kNone};
   bool interior = false;  // a circumcentre added by refinement
   bool pinned = false;    // placed by the GapOpener
+  // The position rounded to doubles, once: reading a constructed point's exact coordinates
+  // again in every refinement pass would cost more than the refinement.
+  bool has_xy = false;
+  Point2 xy;
 };
 using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexIndex, K>;
 using Fb = CGAL::Constrained_triangulation_face_base_2<K, CGAL::Triangulation_face_base_with_info_2<std::uint32_t, K>>;
@@ -57,15 +61,35 @@ std::uint32_t label_regions(Cdt& cdt) {
 
 Point2 rounded(const K::Point_2& p) { return Point2{CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
 
+// A vertex's rounded position (vertices never move, so the first rounding stays right).
+Point2 position(Cdt::Vertex_handle v) {
+  VertexIndex& info = v->info();
+  if (!info.has_xy) {
+    info.xy = rounded(v->point());
+    info.has_xy = true;
+  }
+  return info.xy;
+}
+
 double edge_length(const Cdt::Edge& e) {
-  const Point2 a = rounded(e.first->vertex(Cdt::cw(e.second))->point());
-  const Point2 b = rounded(e.first->vertex(Cdt::ccw(e.second))->point());
+  const Point2 a = position(e.first->vertex(Cdt::cw(e.second)));
+  const Point2 b = position(e.first->vertex(Cdt::ccw(e.second)));
   return std::hypot(b.x - a.x, b.y - a.y);
 }
 
 double angle_at(const Point2& o, const Point2& a, const Point2& b) {
   const double ux = a.x - o.x, uy = a.y - o.y, vx = b.x - o.x, vy = b.y - o.y;
   return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
+}
+
+// Area and centroid on the rounded positions: they only choose and place a region's probe.
+double triangle_area(Cdt::Face_handle f) {
+  const Point2 a = position(f->vertex(0)), b = position(f->vertex(1)), c = position(f->vertex(2));
+  return 0.5 * ((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+}
+Point2 centroid(Cdt::Face_handle f) {
+  const Point2 a = position(f->vertex(0)), b = position(f->vertex(1)), c = position(f->vertex(2));
+  return Point2{(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3};
 }
 
 // Labels the regions and asks the request which to refine (once per region, at the centroid
@@ -75,7 +99,7 @@ std::vector<char> selected_regions(Cdt& cdt, const RefinementRequest& request) {
   std::vector<double> best_area(regions, -1.0);
   std::vector<Cdt::Face_handle> best(regions);
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    const double area = std::abs(CGAL::to_double(cdt.triangle(f).area()));
+    const double area = std::abs(triangle_area(f));
     if (area > best_area[f->info()]) {
       best_area[f->info()] = area;
       best[f->info()] = f;
@@ -83,7 +107,7 @@ std::vector<char> selected_regions(Cdt& cdt, const RefinementRequest& request) {
   }
   std::vector<char> selected(regions);
   for (std::uint32_t r = 0; r < regions; ++r)
-    selected[r] = request.refine_region(rounded(CGAL::centroid(cdt.triangle(best[r]))));
+    selected[r] = request.refine_region(centroid(best[r]));
   return selected;
 }
 
@@ -145,14 +169,14 @@ class GapOpener {
       const Cdt::Face_handle g = edges->first;
       Cdt::Vertex_handle w = g->vertex(Cdt::cw(edges->second));
       if (w == v) w = g->vertex(Cdt::ccw(edges->second));
-      out.emplace_back(unit(rounded(v->point()), rounded(w->point())), w);
+      out.emplace_back(unit(position(v), position(w)), w);
     } while (++edges != end);
     return out;
   }
 
   void open_side(Cdt::Vertex_handle a, Cdt::Vertex_handle b, Cdt::Vertex_handle apex, Cdt::Face_handle f,
                  std::vector<Placement>& out) const {
-    const Point2 pa = rounded(a->point()), pb = rounded(b->point()), pc = rounded(apex->point());
+    const Point2 pa = position(a), pb = position(b), pc = position(apex);
     const Vec u = unit(pa, pb);
     const Point2 mid{0.5 * (pa.x + pb.x), 0.5 * (pa.y + pb.y)};
     Vec n{-u.y, u.x};
@@ -182,12 +206,12 @@ class GapOpener {
     for (const auto& [w, end] : walls(v)) {
       // A wall continuing the gap's line would make the trapezoid flat.
       if (dot(w, n) < -1e-9 || angle_between_deg(w, away) < 30 || angle_between_deg(w, diagonal) > 60) continue;
-      const Point2 pv = rounded(v->point()), pe = rounded(end->point());
+      const Point2 pv = position(v), pe = position(end);
       const double t = std::min(d, 0.5 * std::hypot(pe.x - pv.x, pe.y - pv.y)) / std::hypot(pe.x - pv.x, pe.y - pv.y);
       out = Placement{v->point() + (end->point() - v->point()) * K::FT(t), v, end};
       return true;
     }
-    const Point2 pv = rounded(v->point());
+    const Point2 pv = position(v);
     const K::Point_2 c(pv.x + d * (away.x + n.x), pv.y + d * (away.y + n.y));
     Cdt::Locate_type type;
     int li;
@@ -273,7 +297,7 @@ class Refiner {
     for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
       if (!selected[f->info()]) continue;
       Point2 p[3];
-      for (int i = 0; i < 3; ++i) p[i] = rounded(f->vertex(i)->point());
+      for (int i = 0; i < 3; ++i) p[i] = position(f->vertex(i));
       int worst = 0;
       double worst_angle = 180;
       double shortest = std::numeric_limits<double>::infinity();
@@ -408,7 +432,7 @@ TriangulationResult constrained_triangulation(const std::vector<TriangulationPoi
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
     if (v->info().value != kNone) continue;
     v->info().value = static_cast<std::uint32_t>(out.points.size());
-    out.points.push_back(rounded(v->point()));
+    out.points.push_back(position(v));
     out.added.push_back(TriangulationResult::Added{v->info().on, v->info().interior, v->info().pinned});
   }
   out.num_regions = label_regions(cdt);

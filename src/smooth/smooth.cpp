@@ -47,21 +47,31 @@ NodeCells node_cells(const Mesh& m) {
   return nc;
 }
 
-double worst_around(const Mesh& m, const NodeCells& nc, std::uint32_t n) {
+// The cells around each node and every cell's current quality: a node's cells are scored
+// once per change, not again for every node that looks at them.
+struct SmoothingState {
+  NodeCells nc;
+  std::vector<double> quality;       // per cell
+  std::vector<double> trial;         // scratch: the cells around the node being moved
+};
+
+double worst_around(const SmoothingState& st, std::uint32_t n) {
   double w = 1.0;
-  for (std::uint32_t i = nc.offset[n]; i < nc.offset[n + 1]; ++i) w = std::min(w, cell_quality(m, nc.cell[i]));
+  for (std::uint32_t i = st.nc.offset[n]; i < st.nc.offset[n + 1]; ++i) w = std::min(w, st.quality[st.nc.cell[i]]);
   return w;
 }
 
 // A move is kept when the worst cell around the node gets better and no cell falls below the
-// quality floor it was above (fixing the worst cell must not break a good one).
-bool improves(const Mesh& m, const NodeCells& nc, std::uint32_t n, double worst_before,
-              const std::vector<double>& cells_before) {
+// quality floor it was above (fixing the worst cell must not break a good one). The new
+// qualities are left in st.trial.
+bool improves(const Mesh& m, SmoothingState& st, std::uint32_t n, double worst_before) {
   double worst = 1.0;
-  for (std::uint32_t i = nc.offset[n]; i < nc.offset[n + 1]; ++i) {
-    const double q = cell_quality(m, nc.cell[i]);
-    if (q < std::min(cells_before[i - nc.offset[n]], kFloor)) return false;
+  st.trial.clear();
+  for (std::uint32_t i = st.nc.offset[n]; i < st.nc.offset[n + 1]; ++i) {
+    const double q = cell_quality(m, st.nc.cell[i]);
+    if (q < std::min(st.quality[st.nc.cell[i]], kFloor)) return false;
     worst = std::min(worst, q);
+    st.trial.push_back(q);
   }
   return worst > worst_before + 1e-12;
 }
@@ -92,20 +102,21 @@ Point2 onto_piece(const Boundary& b, std::uint32_t ia, std::uint32_t ib, const P
 
 // Moves node n towards its target if that improves its cells (see improves), trying a full,
 // a half and a quarter step.
-bool try_move(Mesh& mesh, const NodeCells& nc, const Boundary& boundary, const NodeMotion& motion, std::uint32_t n,
-              std::vector<double>& cells_before) {
-  const double before = worst_around(mesh, nc, n);
+bool try_move(Mesh& mesh, SmoothingState& st, const Boundary& boundary, const NodeMotion& motion, std::uint32_t n) {
+  const double before = worst_around(st, n);
   if (before >= kGoodEnough) return false;
-  cells_before.clear();
-  for (std::uint32_t i = nc.offset[n]; i < nc.offset[n + 1]; ++i) cells_before.push_back(cell_quality(mesh, nc.cell[i]));
   const Point2 old{mesh.xy[2 * n], mesh.xy[2 * n + 1]};
-  const Point2 goal = target(mesh, nc, n);
+  const Point2 goal = target(mesh, st.nc, n);
   for (double step : {1.0, 0.5, 0.25}) {
     Point2 p{old.x + step * (goal.x - old.x), old.y + step * (goal.y - old.y)};
     if (motion.kind == NodeMotion::Kind::Sliding) p = onto_piece(boundary, motion.a, motion.b, p);
     mesh.xy[2 * n] = p.x;
     mesh.xy[2 * n + 1] = p.y;
-    if (improves(mesh, nc, n, before, cells_before)) return true;
+    if (improves(mesh, st, n, before)) {
+      for (std::uint32_t i = st.nc.offset[n]; i < st.nc.offset[n + 1]; ++i)
+        st.quality[st.nc.cell[i]] = st.trial[i - st.nc.offset[n]];
+      return true;
+    }
   }
   mesh.xy[2 * n] = old.x;
   mesh.xy[2 * n + 1] = old.y;
@@ -134,9 +145,15 @@ std::vector<char> nodes_near_band(const Mesh& mesh, int rings) {
 
 SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeMotion>& motion,
                    const std::vector<char>& active, int iterations) {
-  const NodeCells nc = node_cells(mesh);
+  // Only cells with an active node are ever looked at.
+  SmoothingState st{node_cells(mesh), std::vector<double>(mesh.num_cells(), 1.0), {}};
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    const std::uint32_t* n = mesh.cell_begin(c);
+    if (std::any_of(n, n + mesh.cell_size(c), [&](std::uint32_t v) { return active[v] != 0; }))
+      st.quality[c] = cell_quality(mesh, c);
+  }
+  const NodeCells& nc = st.nc;
   SmoothStats stats;
-  std::vector<double> cells_before;
   // A node is reconsidered only when something around it moved in the previous sweep.
   std::vector<char> dirty(active), next(mesh.num_nodes(), 0);
   for (int it = 0; it < iterations; ++it) {
@@ -144,7 +161,7 @@ SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeM
     std::fill(next.begin(), next.end(), 0);
     for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n) {
       if (!dirty[n] || motion[n].kind == NodeMotion::Kind::Fixed) continue;
-      if (!try_move(mesh, nc, boundary, motion[n], n, cells_before)) continue;
+      if (!try_move(mesh, st, boundary, motion[n], n)) continue;
       ++moved;
       for (std::uint32_t i = nc.offset[n]; i < nc.offset[n + 1]; ++i) {
         const std::size_t c = nc.cell[i];

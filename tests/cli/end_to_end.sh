@@ -25,8 +25,11 @@ for f in "$src"/data/bad/* "$shared"/data/bad/*.poly; do
   [ "$name" = README.md ] && continue
   flag=-p; [ "${f##*.}" = mdl ] && flag=-d
   rm -f "$tmp"/out.*
+  start=$(date +%s%N)
   timeout 5 "$bin" "$flag" "$f" -s 4 -u "$tmp/out" -v >"$tmp/stdout" 2>"$tmp/stderr"
   rc=$?
+  ms=$((($(date +%s%N) - start) / 1000000))
+  if [ $ms -gt 1000 ]; then fail "$name" "took $ms ms, the contract is under a second"; continue; fi
   lines=$(wc -l <"$tmp/stderr")
   if [ "$name" = bad_clockwise_outer.poly ] && [ $rc -eq 0 ] && grep -q warning "$tmp/stderr"; then
     passed=$((passed + 1)); continue
@@ -37,6 +40,15 @@ for f in "$src"/data/bad/* "$shared"/data/bad/*.poly; do
   if ls "$tmp"/out.* >/dev/null 2>&1; then fail "$name" "an output file was written"; continue; fi
   passed=$((passed + 1))
 done
+
+# The shared contract checker too, where it is beside the checkout.
+if [ -x /usr/bin/python3 ] && [ -f "$shared/tools/bad_inputs.py" ]; then
+  if /usr/bin/python3 "$shared/tools/bad_inputs.py" "$bin" "$shared/data/bad" "$src/data/bad" --timeout 1 >"$tmp/bad_report" 2>&1; then
+    passed=$((passed + 1))
+  else
+    fail bad_inputs.py "$(tail -n 3 "$tmp/bad_report")"
+  fi
+fi
 
 have_checker=0
 if [ -x /usr/bin/python3 ] && [ -f "$shared/tools/meshcheck.py" ] && /usr/bin/python3 -c 'import numpy' 2>/dev/null; then

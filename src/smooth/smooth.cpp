@@ -30,6 +30,9 @@ namespace {
 constexpr double kGoodEnough = 0.9;
 // Above the mesh's quality floors (quads: scaled Jacobian 0.3; triangles: 15 degrees, 0.3).
 constexpr double kFloor = 0.35;
+// A move must raise the worst quality around the node by this much: smaller gains are
+// creeping that keeps half the band moving sweep after sweep for nothing visible.
+constexpr double kMinGain = 1e-3;
 
 struct NodeCells {
   std::vector<std::uint32_t> offset, cell;
@@ -73,7 +76,7 @@ bool improves(const Mesh& m, SmoothingState& st, std::uint32_t n, double worst_b
     worst = std::min(worst, q);
     st.trial.push_back(q);
   }
-  return worst > worst_before + 1e-12;
+  return worst > worst_before + kMinGain;
 }
 
 // The average of the centroids of the cells around n.

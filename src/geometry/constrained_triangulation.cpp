@@ -61,6 +61,11 @@ std::uint32_t label_regions(Cdt& cdt) {
 
 Point2 rounded(const K::Point_2& p) { return Point2{CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
 
+K::Point_2 snapped(const K::Point_2& p) {
+  const Point2 r = rounded(p);
+  return K::Point_2(r.x, r.y);
+}
+
 // A vertex's rounded position (vertices never move, so the first rounding stays right).
 Point2 position(Cdt::Vertex_handle v) {
   VertexIndex& info = v->info();
@@ -334,7 +339,9 @@ class Refiner {
     const K::Point_2 m = CGAL::midpoint(f->vertex(Cdt::cw(shortest))->point(), f->vertex(Cdt::ccw(shortest))->point());
     const double to_c = std::sqrt(CGAL::to_double(CGAL::squared_distance(m, c)));
     const double apex = kOffCentreHeight * std::sqrt(best);
-    return to_c <= apex ? c : m + (c - m) * K::FT(apex / to_c);
+    // Rounded to doubles: where exactly a Steiner point sits does not matter, and predicates
+    // on plain doubles stay cheap where a chain of lazy constructions would not.
+    return snapped(to_c <= apex ? c : m + (c - m) * K::FT(apex / to_c));
   }
 
   // Either inserts f's off-centre, or splits the constrained edge it would encroach.

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds mixquad and runs the whole test suite with CTest (which replays the committed fuzz
-# corpus too), then fuzzes each libFuzzer target briefly under ASan + UBSan
-# (MIXQUAD_FUZZ_SECONDS per target, default 15; 0 skips it).
+# corpus too). Then, in the clang build with AddressSanitizer + UndefinedBehaviorSanitizer
+# (build-fuzz/): fuzzes each libFuzzer target briefly (MIXQUAD_FUZZ_SECONDS per target, default
+# 15) and runs the GoogleTest suite but its guarantee matrix. MIXQUAD_FUZZ_SECONDS=0 skips both.
 #   scripts/run_tests.sh [BUILD_DIR]
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -11,4 +12,10 @@ cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMIXQUAD_BUILD_B
 cmake --build "$build" -j2
 ctest --test-dir "$build" --output-on-failure -j2
 fuzz_seconds=${MIXQUAD_FUZZ_SECONDS:-15}
-[ "$fuzz_seconds" -eq 0 ] || "$here/scripts/fuzz.sh" "$fuzz_seconds"
+[ "$fuzz_seconds" -ne 0 ] || exit 0
+"$here/scripts/fuzz.sh" "$fuzz_seconds"
+# The library is built there already: only the tests compile.
+cmake -S "$here" -B "$here/build-fuzz" -DMIXQUAD_BUILD_TESTS=ON >/dev/null
+cmake --build "$here/build-fuzz" -j2 --target mixquad_tests
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  "$here/build-fuzz/tests/mixquad_tests" --gtest_brief=1 --gtest_filter='-Inputs/GuaranteeMatrix*'

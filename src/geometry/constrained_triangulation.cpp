@@ -382,10 +382,19 @@ class Refiner {
     return false;
   }
 
+  // The shortest edge refinement may make around e: an eighth of the local cell (of the
+  // finest cell without a size field). A boundary piece in coarse cells, such as the side of
+  // a needle far narrower than its cells, is not split down to the finest cell's scale.
+  double shortest_edge_near(const Cdt::Edge& e) const {
+    if (!request_.local_size) return request_.min_edge_length;
+    const Point2 a = position(e.first->vertex(Cdt::cw(e.second))), b = position(e.first->vertex(Cdt::ccw(e.second)));
+    return std::max(request_.min_edge_length, request_.local_size(Point2{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)}) / 8);
+  }
+
   bool split(const Cdt::Edge& e) {
     const Cdt::Vertex_handle a = e.first->vertex(Cdt::cw(e.second)), b = e.first->vertex(Cdt::ccw(e.second));
     const K::Point_2 mid = CGAL::midpoint(a->point(), b->point());
-    if (edge_length(e) < 2 * request_.min_edge_length) return false;
+    if (edge_length(e) < 2 * shortest_edge_near(e)) return false;
     const Cdt::Vertex_handle v = cdt_.insert(mid, e.first);
     // Both ends lie on one input segment (the constraint), so the midpoint does too.
     v->info().on = a->info().on[0] != kNone ? a->info().on

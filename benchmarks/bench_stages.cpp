@@ -10,10 +10,16 @@
 //   mixquad_bench_stages [--benchmark_filter=...]      (see benchmarks/kernel_table.py)
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mixquad/mixquad.hpp"
@@ -40,6 +46,10 @@ struct KernelName {
   mixquad::Kernel kernel;
   const char* name;
 };
+
+std::string levels_label(const Case& c) {
+  return (c.all_level ? "a" + std::to_string(c.all_level) : std::string()) + "s" + std::to_string(c.surface_level);
+}
 
 mixquad::Options options_for(const Case& c, mixquad::Kernel kernel) {
   mixquad::Options options;
@@ -75,28 +85,49 @@ void bench_stages(benchmark::State& state, const Case& c, mixquad::Kernel kernel
   if (!std::filesystem::exists(file)) return state.SkipWithError(("missing input " + file).c_str());
   const mixquad::InputPolylines input = mixquad::read_input(file);
   const mixquad::Options options = options_for(c, kernel);
-  const std::string out = (std::filesystem::temp_directory_path() / "mixquad_bench_stages.vtk").string();
+  const std::string out =
+      (std::filesystem::temp_directory_path() / ("mixquad_bench_stages_" + std::to_string(::getpid()) + ".vtk")).string();
   std::vector<std::pair<std::string, double>> totals;
   for (auto _ : state) run_once(input, options, out, totals);
   std::remove(out.c_str());
   for (const auto& [stage, t] : totals) state.counters[stage] = benchmark::Counter(t, benchmark::Counter::kAvgIterations);
 }
 
+// The final quadtree of a case, made once per case and kernel (Google Benchmark calls a case
+// several times: to size its iterations and once per repetition).
+struct ClassifyInput {
+  mixquad::Domain domain;
+  mixquad::Lattice lattice;
+  std::vector<mixquad::Quadrant> leaves;
+};
+
+const ClassifyInput& classify_input(const std::string& file, const Case& c, mixquad::Kernel kernel) {
+  static std::map<std::pair<std::string, int>, std::unique_ptr<ClassifyInput>> cache;
+  const auto key = std::make_pair(file + levels_label(c), static_cast<int>(kernel));
+  std::unique_ptr<ClassifyInput>& entry = cache[key];
+  if (!entry) {
+    const mixquad::Options options = options_for(c, kernel);
+    mixquad::Domain domain = mixquad::Domain::from_file(file, options);
+    const mixquad::QuadtreeSnapshot s = mixquad::generate_mesh(domain, options).quadtree;
+    std::vector<mixquad::Quadrant> leaves;
+    for (const mixquad::QuadtreeLeaf& l : s.leaves)
+      leaves.push_back(mixquad::Quadrant{l.x, l.y, l.level, mixquad::Location::Inside});
+    entry = std::make_unique<ClassifyInput>(ClassifyInput{
+        std::move(domain), mixquad::Lattice{s.origin_x, s.origin_y, s.root_size, s.roots_x, s.roots_y}, std::move(leaves)});
+  }
+  return *entry;
+}
+
 void bench_classify(benchmark::State& state, const Case& c, mixquad::Kernel kernel) {
   const std::string file = input_path(c.input);
   if (!std::filesystem::exists(file)) return state.SkipWithError(("missing input " + file).c_str());
-  const mixquad::Options options = options_for(c, kernel);
-  const mixquad::Domain domain = mixquad::Domain::from_file(file, options);
-  const mixquad::QuadtreeSnapshot s = mixquad::generate_mesh(domain, options).quadtree;
-  const mixquad::Lattice lattice{s.origin_x, s.origin_y, s.root_size, s.roots_x, s.roots_y};
-  std::vector<mixquad::Quadrant> leaves;
-  for (const mixquad::QuadtreeLeaf& l : s.leaves) leaves.push_back(mixquad::Quadrant{l.x, l.y, l.level, mixquad::Location::Inside});
-  for (auto _ : state) benchmark::DoNotOptimize(mixquad::tree_from_leaves(lattice, leaves, domain.geometry()));
-  state.counters["leaves"] = static_cast<double>(leaves.size());
-}
-
-std::string levels_label(const Case& c) {
-  return (c.all_level ? "a" + std::to_string(c.all_level) : std::string()) + "s" + std::to_string(c.surface_level);
+  const ClassifyInput& in = classify_input(file, c, kernel);
+  for (auto _ : state) {
+    std::optional<mixquad::Quadtree> tree = mixquad::tree_from_leaves(in.lattice, in.leaves, in.domain.geometry());
+    if (!tree) return state.SkipWithError("the final leaves do not cover the domain");
+    benchmark::DoNotOptimize(tree);
+  }
+  state.counters["leaves"] = static_cast<double>(in.leaves.size());
 }
 
 void register_cases() {

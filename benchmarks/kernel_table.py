@@ -60,17 +60,17 @@ def print_table(table):
             if k not in kernels:
                 continue
             row = kernels[k]
-            ratio = row["total"] / fast["total"] if fast.get("total") else float("nan")
+            ratio = row["total"] / fast["total"] if row.get("total") and fast.get("total") else float("nan")
             print(f"{case[:34]:34} {k:6} " + " ".join(f"{row.get(c, float('nan')):9.2f}" for c in columns) +
                   f" {ratio:6.2f}")
     print("\nend to end (domain + meshing + writing), ratio to the fast kernel:")
     worst = {"epick": 0.0, "epeck": 0.0}
     for case, kernels in table.items():
-        if "fast" not in kernels:
+        if "total" not in kernels.get("fast", {}):
             continue
         parts = []
         for k in ("epick", "epeck"):
-            if k in kernels:
+            if "total" in kernels.get(k, {}):
                 r = kernels[k]["total"] / kernels["fast"]["total"]
                 worst[k] = max(worst[k], r)
                 parts.append(f"{k}/fast {r:.2f}")
@@ -84,6 +84,8 @@ def main():
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--filter", default="", help="Google Benchmark filter regex, e.g. glyph_A")
     args = ap.parse_args()
+    if args.repeat < 2:
+        ap.error("--repeat must be at least 2 (Google Benchmark reports medians of two or more runs)")
     binary = build(os.path.abspath(args.build_dir))
     print_table(medians(run(binary, args.repeat, args.filter)))
     return 0

@@ -13,7 +13,7 @@ targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(poly mdl off reg oct txt pipeline)
 build=$here/build-fuzz
 CXX=clang++ cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMIXQUAD_FUZZ=ON \
-  -DMIXQUAD_BUILD_TESTS=OFF -DMIXQUAD_BUILD_BENCHMARKS=OFF -DMIXQUAD_BUILD_EXAMPLES=OFF >/dev/null
+  -DMIXQUAD_BUILD_BENCHMARKS=OFF -DMIXQUAD_BUILD_EXAMPLES=OFF >/dev/null
 cmake --build "$build" -j2 --target $(printf 'fuzz_%s ' "${targets[@]}") >/dev/null
 export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 for t in "${targets[@]}"; do

@@ -12,7 +12,10 @@ cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMIXQUAD_BUILD_B
 cmake --build "$build" -j2
 ctest --test-dir "$build" --output-on-failure -j2
 fuzz_seconds=${MIXQUAD_FUZZ_SECONDS:-15}
-[ "$fuzz_seconds" -ne 0 ] || exit 0
+case $fuzz_seconds in
+  '' | *[!0-9]*) echo "run_tests: MIXQUAD_FUZZ_SECONDS must be a whole number of seconds" >&2; exit 2 ;;
+  0) exit 0 ;;
+esac
 "$here/scripts/fuzz.sh" "$fuzz_seconds"
 # The library is built there already: only the tests compile.
 cmake -S "$here" -B "$here/build-fuzz" -DMIXQUAD_BUILD_TESTS=ON >/dev/null

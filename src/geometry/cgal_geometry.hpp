@@ -417,13 +417,16 @@ ClosestPoint CgalGeometry<K>::closest_point(const Point2& p) const {
   c.point = nearest;
   c.segment = segment;
   if constexpr (!std::is_same_v<typename K::FT, double>) {
-    // Exact constructions: the foot of the perpendicular on the chosen segment, computed
-    // exactly and rounded once.
+    // Exact constructions: the foot of the perpendicular on the segment found in doubles,
+    // computed exactly and rounded once (exact() first, so the rounding is of the exact value,
+    // not of an interval around it).
     const Point_2& a = pts_[segment];
     const Point_2& b = pts_[next_[segment]];
     const typename K::Vector_2 ab = b - a;
-    const typename K::FT t = ((q - a) * ab) / ab.squared_length();
+    const typename K::FT length2 = ab.squared_length();
+    const typename K::FT t = length2 > 0 ? ((q - a) * ab) / length2 : typename K::FT(0);
     const Point_2 foot = t <= 0 ? a : t >= 1 ? b : a + t * ab;
+    CGAL::exact(foot);
     c.point = Point2{CGAL::to_double(foot.x()), CGAL::to_double(foot.y())};
   }
   c.distance = std::hypot(c.point.x - p.x, c.point.y - p.y);

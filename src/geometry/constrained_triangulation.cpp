@@ -30,27 +30,31 @@ struct VertexIndex {
   bool has_xy = false;
   Point2 xy;
 };
+// A face's region (label_regions); faces the triangulation makes later start unlabelled.
+struct RegionLabel {
+  std::uint32_t id = kNone;
+};
 using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexIndex, K>;
-using Fb = CGAL::Constrained_triangulation_face_base_2<K, CGAL::Triangulation_face_base_with_info_2<std::uint32_t, K>>;
+using Fb = CGAL::Constrained_triangulation_face_base_2<K, CGAL::Triangulation_face_base_with_info_2<RegionLabel, K>>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
 
 // Flood fill over edges that are not constrained.
 std::uint32_t label_regions(Cdt& cdt) {
-  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = kNone;
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().id = kNone;
   std::uint32_t regions = 0;
   std::vector<Cdt::Face_handle> stack;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    if (f->info() != kNone) continue;
-    f->info() = regions;
+    if (f->info().id != kNone) continue;
+    f->info().id = regions;
     stack.push_back(f);
     while (!stack.empty()) {
       const Cdt::Face_handle g = stack.back();
       stack.pop_back();
       for (int i = 0; i < 3; ++i) {
         const Cdt::Face_handle n = g->neighbor(i);
-        if (g->is_constrained(i) || cdt.is_infinite(n) || n->info() != kNone) continue;
-        n->info() = regions;
+        if (g->is_constrained(i) || cdt.is_infinite(n) || n->info().id != kNone) continue;
+        n->info().id = regions;
         stack.push_back(n);
       }
     }
@@ -105,9 +109,9 @@ std::vector<char> selected_regions(Cdt& cdt, const RefinementRequest& request) {
   std::vector<Cdt::Face_handle> best(regions);
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     const double area = std::abs(triangle_area(f));
-    if (area > best_area[f->info()]) {
-      best_area[f->info()] = area;
-      best[f->info()] = f;
+    if (area > best_area[f->info().id]) {
+      best_area[f->info().id] = area;
+      best[f->info().id] = f;
     }
   }
   std::vector<char> selected(regions);
@@ -150,7 +154,7 @@ class GapOpener {
       const Cdt::Vertex_handle a = e->first->vertex(Cdt::cw(e->second)), b = e->first->vertex(Cdt::ccw(e->second));
       if (edge_length(*e) >= request_.min_edge_length || walls(a).empty() || walls(b).empty()) continue;
       for (const Cdt::Face_handle f : {e->first, e->first->neighbor(e->second)}) {
-        if (cdt_.is_infinite(f) || !selected[f->info()]) continue;
+        if (cdt_.is_infinite(f) || !selected[f->info().id]) continue;
         const Cdt::Vertex_handle apex = f->vertex(3 - f->index(a) - f->index(b));
         open_side(a, b, apex, f, placements);
       }
@@ -221,7 +225,7 @@ class GapOpener {
     Cdt::Locate_type type;
     int li;
     const Cdt::Face_handle at = cdt_.locate(c, type, li, f);
-    if (type != Cdt::FACE || cdt_.is_infinite(at) || at->info() != f->info() || near_constraint(at, c, 0.25 * d)) return false;
+    if (type != Cdt::FACE || cdt_.is_infinite(at) || at->info().id != f->info().id || near_constraint(at, c, 0.25 * d)) return false;
     out = Placement{c, Cdt::Vertex_handle(), Cdt::Vertex_handle()};
     return true;
   }
@@ -300,7 +304,7 @@ class Refiner {
     const std::vector<char> selected = selected_regions(cdt_, request_);
     std::vector<std::array<Cdt::Vertex_handle, 3>> bad;
     for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
-      if (!selected[f->info()]) continue;
+      if (!selected[f->info().id]) continue;
       Point2 p[3];
       for (int i = 0; i < 3; ++i) p[i] = position(f->vertex(i));
       int worst = 0;
@@ -365,7 +369,7 @@ class Refiner {
     const Cdt::Face_handle at = cdt_.locate(c, type, li, f);
     // Only inside the face's own region: the segment from f to c must not cross a constraint,
     // which the region label tells (labels are from this pass; new faces have none).
-    if (type != Cdt::FACE || cdt_.is_infinite(at) || at->info() != f->info()) return false;
+    if (type != Cdt::FACE || cdt_.is_infinite(at) || at->info().id != f->info().id) return false;
     if (breaks_gap(c, at)) return false;
     cdt_.insert(c, at)->info().interior = true;
     return true;
@@ -454,7 +458,7 @@ TriangulationResult constrained_triangulation(const std::vector<TriangulationPoi
   out.num_regions = label_regions(cdt);
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     out.triangles.push_back({f->vertex(0)->info().value, f->vertex(1)->info().value, f->vertex(2)->info().value});
-    out.region.push_back(f->info());
+    out.region.push_back(f->info().id);
   }
   return out;
 }

@@ -33,7 +33,9 @@ struct RefinementRequest {
   // Constraint edges given as frozen (point pairs, any order) are never split.
   std::vector<std::array<std::uint32_t, 2>> frozen;
   // The local element size at a point (the quadtree's cell size there): how far the points
-  // that open a gap too small to refine go from it. Empty: gaps are left as they are.
+  // that open a gap too small to refine go from it, and (an eighth of it) the shortest piece
+  // a constrained edge is split into there. Empty: gaps are left as they are, and edges are
+  // split down to 2 min_edge_length.
   std::function<double(const Point2&)> local_size;
   double min_angle_deg = 20.0;
   double min_edge_length = 0.0;  // triangles with a shorter edge are left as they are

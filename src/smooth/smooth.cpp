@@ -64,8 +64,8 @@ double worst_around(const SmoothingState& st, std::uint32_t n) {
   return w;
 }
 
-// A move is kept when the worst cell around the node gets better and no cell falls below the
-// quality floor it was above (fixing the worst cell must not break a good one). The new
+// A move is kept when the worst cell around the node gets better by kMinGain and no cell falls
+// below the quality floor it was above (fixing the worst cell must not break a good one). The new
 // qualities are left in st.trial.
 bool improves(const Mesh& m, SmoothingState& st, std::uint32_t n, double worst_before) {
   double worst = 1.0;

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The command line end to end.
 #   MIXQUAD_BIN=build/mixquad tests/cli/end_to_end.sh SOURCE_DIR
-# 1. Every bad input (data/bad/ and the shared bad/ folder) exits 2 within 5 s with one line on
-#    stderr naming the file, and writes no output (bad_clockwise_outer may instead be accepted
-#    with a warning).
+# 1. Every bad input (data/bad/ and the shared bad/ folder) exits 2 within a second
+#    (MIXQUAD_BAD_INPUT_MS, 1000; a sanitized build may need more) with one line on stderr
+#    naming the file, and writes no output (bad_clockwise_outer may instead be accepted with a
+#    warning); the shared bad_inputs.py contract checker agrees, where ../shared is present.
 # 2. Every bundled and shared corpus input meshes at -s 3 and at -a 2 -s 6 with exit 0 and
 #    passes the library checker (--check), and the independent checker
 #    (shared/tools/meshcheck.py, where /usr/bin/python3 has numpy) finds it valid: no inverted
@@ -12,6 +13,7 @@
 set -u
 src=${1:?usage: end_to_end.sh SOURCE_DIR}
 bin=${MIXQUAD_BIN:?set MIXQUAD_BIN to the mixquad binary}
+limit_ms=${MIXQUAD_BAD_INPUT_MS:-1000}
 shared=${MIXQUAD_SHARED_DIR:-$src/../shared}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -29,7 +31,7 @@ for f in "$src"/data/bad/* "$shared"/data/bad/*.poly; do
   timeout 5 "$bin" "$flag" "$f" -s 4 -u "$tmp/out" -v >"$tmp/stdout" 2>"$tmp/stderr"
   rc=$?
   ms=$((($(date +%s%N) - start) / 1000000))
-  if [ $ms -gt 1000 ]; then fail "$name" "took $ms ms, the contract is under a second"; continue; fi
+  if [ $ms -gt "$limit_ms" ]; then fail "$name" "took $ms ms, the limit is $limit_ms ms"; continue; fi
   lines=$(wc -l <"$tmp/stderr")
   if [ "$name" = bad_clockwise_outer.poly ] && [ $rc -eq 0 ] && grep -q warning "$tmp/stderr"; then
     passed=$((passed + 1)); continue
@@ -43,7 +45,7 @@ done
 
 # The shared contract checker too, where it is beside the checkout.
 if [ -x /usr/bin/python3 ] && [ -f "$shared/tools/bad_inputs.py" ]; then
-  if /usr/bin/python3 "$shared/tools/bad_inputs.py" "$bin" "$shared/data/bad" "$src/data/bad" --timeout 1 >"$tmp/bad_report" 2>&1; then
+  if /usr/bin/python3 "$shared/tools/bad_inputs.py" "$bin" "$shared/data/bad" "$src/data/bad" --timeout "$((limit_ms / 1000 > 0 ? limit_ms / 1000 : 1))" >"$tmp/bad_report" 2>&1; then
     passed=$((passed + 1))
   else
     fail bad_inputs.py "$(tail -n 3 "$tmp/bad_report")"

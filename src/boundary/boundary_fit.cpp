@@ -508,7 +508,10 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
   refinement.local_size = [&](const Point2& p) { return local_cell_size(tree, p); };
   refinement.min_angle_deg = options.refine_angle_deg;
   refinement.min_edge_length = std::ldexp(tree.lattice.root_size, -tree.max_level()) / 8;
-  refinement.max_points = 2 * band.points.size() + 100;
+  // Refinement adds under a tenth of the band's points where it converges (glyph A 1.4 %, the
+  // 100k circle 8.7 %); half is reached where it cannot win (needles far narrower than their
+  // cells, found by fuzzing), and bounds the work there.
+  refinement.max_points = band.points.size() / 2 + 100;
   const TriangulationResult tri = constrained_triangulation(band.points, band.constraints, &refinement);
   const std::vector<char> is_band = band_regions(tri, m, tree, core, geometry);
 

@@ -9,6 +9,7 @@
 #include <new>
 #include <string>
 
+#include "bench_inputs.hpp"
 #include "mixquad/mixquad.hpp"
 
 // Heap accounting: every allocation in this program goes through these, so the peak during a
@@ -35,12 +36,6 @@ void operator delete(void* p) noexcept {
 void operator delete(void* p, std::size_t) noexcept { operator delete(p); }
 
 namespace {
-
-std::string input_path(const std::string& name) {
-  const std::filesystem::path bundled = std::filesystem::path(MIXQUAD_SOURCE_DIR) / "data" / name;
-  if (std::filesystem::exists(bundled)) return bundled.string();
-  return (std::filesystem::path(MIXQUAD_SOURCE_DIR) / ".." / "shared" / "data" / "corpus" / name).string();
-}
 
 void run_mesher(benchmark::State& state, const std::string& file, bool all) {
   mixquad::Options options;

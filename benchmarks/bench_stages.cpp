@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench_inputs.hpp"
 #include "mixquad/mixquad.hpp"
 #include "quadtree/subdivide.hpp"
 
@@ -30,12 +31,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-std::string input_path(const std::string& name) {
-  const std::filesystem::path bundled = std::filesystem::path(MIXQUAD_SOURCE_DIR) / "data" / name;
-  if (std::filesystem::exists(bundled)) return bundled.string();
-  return (std::filesystem::path(MIXQUAD_SOURCE_DIR) / ".." / "shared" / "data" / "corpus" / name).string();
-}
 
 struct Case {
   std::string input;  // file name under data/ or the shared corpus

@@ -397,9 +397,8 @@ class Refiner {
 
   bool split(const Cdt::Edge& e) {
     const Cdt::Vertex_handle a = e.first->vertex(Cdt::cw(e.second)), b = e.first->vertex(Cdt::ccw(e.second));
-    const K::Point_2 mid = CGAL::midpoint(a->point(), b->point());
     if (edge_length(e) < 2 * shortest_edge_near(e)) return false;
-    const Cdt::Vertex_handle v = cdt_.insert(mid, e.first);
+    const Cdt::Vertex_handle v = cdt_.insert(CGAL::midpoint(a->point(), b->point()), e.first);
     // Both ends lie on one input segment (the constraint), so the midpoint does too.
     v->info().on = a->info().on[0] != kNone ? a->info().on
                    : b->info().on[0] != kNone ? b->info().on

@@ -45,7 +45,7 @@ done
 
 # The shared contract checker too, where it is beside the checkout.
 if [ -x /usr/bin/python3 ] && [ -f "$shared/tools/bad_inputs.py" ]; then
-  if /usr/bin/python3 "$shared/tools/bad_inputs.py" "$bin" "$shared/data/bad" "$src/data/bad" --timeout "$((limit_ms / 1000 > 0 ? limit_ms / 1000 : 1))" >"$tmp/bad_report" 2>&1; then
+  if /usr/bin/python3 "$shared/tools/bad_inputs.py" "$bin" "$shared/data/bad" "$src/data/bad" --timeout "$(printf '%d.%03d' $((limit_ms / 1000)) $((limit_ms % 1000)))" >"$tmp/bad_report" 2>&1; then
     passed=$((passed + 1))
   else
     fail bad_inputs.py "$(tail -n 3 "$tmp/bad_report")"

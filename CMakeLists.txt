@@ -82,6 +82,7 @@ add_library(mixquad
   src/mesh/domain_check.cpp
   src/mesh/quality_floors.cpp
   src/pipeline/pipeline.cpp
+  src/pipeline/report_json.cpp
 )
 add_library(mixquad::mixquad ALIAS mixquad)
 target_include_directories(mixquad

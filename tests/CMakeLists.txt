@@ -15,6 +15,7 @@ add_executable(mixquad_tests
   refine/test_refinement_modes.cpp
   property/test_random_domains.cpp
   robustness/test_robustness.cpp
+  mesh/test_mesh_check.cpp
 )
 target_include_directories(mixquad_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(mixquad_tests PRIVATE mixquad GTest::gtest GTest::gtest_main)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -11,12 +12,22 @@ namespace mixquad {
 
 class Domain;
 
+// Two nodes within this many ulps of the mesh's largest coordinate are one node twice (the
+// floor of meshcheck.py's length tolerance).
+constexpr double kDuplicateNodeUlps = 1.0;
+
 struct MeshCheckReport {
-  std::size_t inverted = 0;        // cells with signed area <= 0 or a repeated node
+  std::size_t inverted = 0;        // cells with signed area <= 0 (and not degenerate)
+  // Cells with a repeated node, a zero-length edge, an area of at most 1e-12 times the square
+  // of their longest edge, or a corner of 0 or 180 degrees (its sine under 1e-12): no element
+  // at all, whatever its orientation.
+  std::size_t degenerate = 0;
   std::size_t nonconvex = 0;       // quads or polygons with a reflex or flat corner
   std::size_t bad_edges = 0;       // edges used by more than two cells or twice the same way
   std::size_t hanging_nodes = 0;   // nodes lying inside an edge they are not an end of
-  std::size_t duplicate_nodes = 0; // distinct nodes at the same position
+  // Distinct nodes at the same position or within kDuplicateNodeUlps ulps of the largest
+  // coordinate of each other (constructed points that rounded to neighbouring doubles).
+  std::size_t duplicate_nodes = 0;
   std::size_t unused_nodes = 0;
   std::size_t boundary_edges = 0;  // edges of one cell
   // Against the domain (check_fitted_mesh only):
@@ -27,21 +38,42 @@ struct MeshCheckReport {
   std::size_t missing_features = 0;     // sharp input vertices that are not mesh nodes
   std::size_t cells_outside = 0;        // cells whose centroid is not inside the domain
   double area_error = 0;                // |mesh area - domain area| / domain area
+  // The area error the boundary-node tolerance allows: 1e-6, or more where boundary nodes
+  // may lie that far off the polyline because doubles are that coarse (a shape a few
+  // thousand ulps wide far from the origin): perimeter x node tolerance / area.
+  double area_tolerance = 1e-6;
 
   bool valid() const {
-    return inverted == 0 && bad_edges == 0 && hanging_nodes == 0 && duplicate_nodes == 0 && unused_nodes == 0 &&
+    return inverted == 0 && degenerate == 0 && bad_edges == 0 && hanging_nodes == 0 && duplicate_nodes == 0 && unused_nodes == 0 &&
            open_boundary_nodes == 0 && boundary_loops == input_loops && nodes_off_boundary == 0 &&
-           missing_features == 0 && cells_outside == 0 && area_error <= 1e-6;
+           missing_features == 0 && cells_outside == 0 && area_error <= area_tolerance;
   }
   // One line listing the failed properties (empty when valid).
   std::string problems() const;
 };
 
-// Structural validity: orientation, conformity, duplicate and unused nodes.
-MeshCheckReport check_mesh(const Mesh& mesh);
+// generate_mesh made a mesh its checker rejects (a mixquad bug): the mesh is not returned.
+// what() is one line naming the failed properties; report() has the counts.
+class InvalidMeshError : public std::runtime_error {
+ public:
+  explicit InvalidMeshError(const MeshCheckReport& report)
+      : std::runtime_error("the mesh is invalid: " + report.problems()), report_(report) {}
+  const MeshCheckReport& report() const { return report_; }
+
+ private:
+  MeshCheckReport report_;
+};
+
+// Structural validity: orientation, conformity, duplicate and unused nodes. Nodes within
+// length_tolerance (at least kDuplicateNodeUlps ulps of the largest coordinate) of each other
+// are duplicates, and a node within it of the inside of a boundary edge (farther than it from
+// the edge's ends) hangs, as does a node exactly on such an edge.
+MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance = 0);
 
 // Structural validity and the fit to the domain: closed boundary with one loop per input loop,
 // boundary nodes on the input polyline, every sharp feature a node, no cell outside, area.
+// The length tolerance is the domain's (meshcheck.py's): 1e-9 of the diagonal, less where the
+// input's own features are closer.
 MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Domain& domain);
 
 // The quality floors boundary fitting guarantees: every quad's scaled Jacobian at least

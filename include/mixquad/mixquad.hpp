@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,7 +65,9 @@ struct MeshStats {
   int max_level = 0;
   std::size_t quads = 0, triangles = 0, polygons = 0;
   std::vector<StageTime> stages;  // in pipeline order
+  std::vector<std::string> warnings;  // one line each: what the run could not do as asked
   std::vector<PredicateCheck> predicate_checks;  // with Options::verify_predicates
+  MeshCheckReport check;  // the checker's findings (all zero with Options::check off)
   double total_seconds() const;
 };
 
@@ -74,10 +77,30 @@ struct MeshResult {
   QuadtreeSnapshot quadtree;  // the final quadtree, for NAME.oct and re-meshing
 };
 
-// Refines, balances and closes the quadtree into a conforming mesh. Throws
-// std::invalid_argument for options out of range.
+// Refines, balances and closes the quadtree into a conforming mesh, fits it to the boundary,
+// smooths it and checks it. Throws std::invalid_argument for options out of range,
+// ResourceLimitError for a mesh beyond Options::max_elements, and InvalidMeshError when the
+// finished mesh fails the checker (never returned: with Options::check on, every mesh this
+// returns passed check_fitted_mesh).
 MeshResult generate_mesh(const Domain& domain, const Options& options);
 
 const char* version();
+
+// What one run came to, for --report-json: status "ok" with its result, or the error's kind
+// ("invalid mesh", "bad input", "resource limit", "internal error") with its message and, for
+// an invalid mesh, the checker's findings.
+struct RunOutcome {
+  std::string status = "ok";
+  std::string error;
+  std::optional<MeshCheckReport> check;    // empty when the mesh was not checked
+  const MeshResult* result = nullptr;      // null when the run failed
+};
+
+// The outcome as a JSON object: input, status, error, the checker's counts, and for a run that
+// succeeded the element counts, the quality summary (extreme angles, scaled Jacobians,
+// histograms) and the seconds of every stage. docs/formats.md describes the fields.
+std::string run_report_json(const std::string& input, const RunOutcome& outcome);
+// The same, written to `path` atomically.
+void write_run_report_json(const std::string& path, const std::string& input, const RunOutcome& outcome);
 
 }  // namespace mixquad

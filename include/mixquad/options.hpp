@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -12,6 +13,7 @@
 namespace mixquad {
 
 struct QuadtreeSnapshot;
+struct Mesh;
 
 // Default bound on the mesh size (--max-elements). The largest meshes measured cost about
 // 500 bytes per element at their peak, so 25 million elements stay near 12 GB.
@@ -90,6 +92,14 @@ struct Options {
   // --verify-predicates: answer every geometric query of the pipeline with the kernel and
   // again with exact arithmetic, and count the disagreements (MeshStats::predicate_checks).
   bool verify_predicates = false;
+
+  // Check the finished mesh with the library's checker (check_fitted_mesh; check_mesh when
+  // fit_boundary is off) and throw InvalidMeshError instead of returning one that fails.
+  // Off (--no-check) only to inspect a failing mesh.
+  bool check = true;
+  // Test hook: called on the finished mesh just before the check, so that tests can break a
+  // mesh on purpose and see it refused. Empty in every real run.
+  std::function<void(Mesh&)> before_check;
 
   // Stop (ResourceLimitError) when the quadtree has more leaves than this: every leaf gives at
   // least one element.

@@ -32,6 +32,17 @@ Point2 node_point(const Mesh& m, std::uint32_t n) { return Point2{m.xy[2 * n], m
 
 double distance(const Point2& a, const Point2& b) { return std::hypot(b.x - a.x, b.y - a.y); }
 
+double distance_to_segment(const Point2& p, const Point2& a, const Point2& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  return distance(p, Point2{a.x + t * dx, a.y + t * dy});
+}
+
+// Constructed boundary points keep this many ulps of the largest coordinate, and twice the
+// mesh checker's length tolerance, away from every other wall
+// (BandBuilder::clear_of_other_walls).
+constexpr double kWallClearanceUlps = 8;
+
 // The side of the smallest leaf around p (p lies on the closure of at least one leaf).
 double local_cell_size(const Quadtree& tree, const Point2& p) {
   const double u = tree.lattice.unit();
@@ -147,6 +158,10 @@ struct BandGraph {
   std::vector<NodeMotion> motion;        // per point
   std::vector<std::array<std::uint32_t, 2>> constraints;
   std::vector<std::array<std::uint32_t, 2>> core_edges;  // the constraints that must not be split
+  // The constraints along the input boundary, directed as its loops run (the domain on their
+  // left): they tell on which side of the boundary a triangle lies without constructing
+  // anything (band_regions).
+  std::vector<std::array<std::uint32_t, 2>> boundary_pieces;
   std::size_t projected = 0;
 };
 
@@ -171,6 +186,32 @@ class BandBuilder {
   BandBuilder(const Mesh& m, const Quadtree& tree, const Geometry& g, std::vector<NodeInfo>& nodes,
               const std::vector<char>& core, const BoundaryFitOptions& options)
       : m_(m), tree_(tree), g_(g), nodes_(nodes), core_(core), options_(options), b_(g.boundary()) {}
+
+  // Whether p, a point to construct on chord c, keeps clear of every other boundary segment
+  // (the neighbouring chords included, so of the chord's own end vertices too). Closer than
+  // a few ulps, its rounded position could fall onto or across that wall, or onto a vertex:
+  // where walls come that close only input vertices and chords are used.
+  bool clear_of_other_walls(const Point2& p, std::uint32_t c) const {
+    const double r = wall_clearance_;
+    near_.clear();
+    g_.segments_near_box(Box{p.x - r, p.y - r, p.x + r, p.y + r}, near_);
+    for (const std::uint32_t s : near_)
+      if (chord_[s] != c && distance_to_segment(p, b_.points[s], b_.points[b_.next[s]]) <= r) return false;
+    return true;
+  }
+
+  // The chord a constraint of the band lies on, from its two ends (graph points): a sliding
+  // end knows it, two kept vertices are its ends; kNone for a constraint off the boundary.
+  std::uint32_t chord_of(const BandGraph& graph, const std::array<std::uint32_t, 2>& ends) const {
+    for (const std::uint32_t id : ends)
+      if (id < graph.motion.size() && graph.motion[id].kind == NodeMotion::Kind::Sliding) return graph.motion[id].a;
+    const std::size_t nb = b_.points.size();
+    if (ends[0] < nb && ends[1] < nb) {
+      if (kept_[ends[0]] && chord_end_[ends[0]] == ends[1]) return ends[0];
+      if (kept_[ends[1]] && chord_end_[ends[1]] == ends[0]) return ends[1];
+    }
+    return kNone;
+  }
 
   BandGraph build() {
     BandGraph graph;
@@ -219,6 +260,8 @@ class BandBuilder {
     const double diag = std::hypot(b_.xmax - b_.xmin, b_.ymax - b_.ymin);
     const double largest = std::max({std::abs(b_.xmin), std::abs(b_.xmax), std::abs(b_.ymin), std::abs(b_.ymax)});
     tolerance_ = std::max(1e-12 * diag, 4 * std::numeric_limits<double>::epsilon() * largest);
+    wall_clearance_ = std::max(kWallClearanceUlps * std::numeric_limits<double>::epsilon() * largest,
+                               2 * length_tolerance(b_));
     chord_.assign(b_.points.size(), 0);
     chord_end_.assign(b_.points.size(), 0);
     for (std::size_t l = 0; l < b_.num_loops(); ++l) {
@@ -353,7 +396,7 @@ class BandBuilder {
         continue;
       }
       const bool crowded = distance(cp->p, chain.back().p) < cp->snap || distance(cp->p, next_fixed[cp - first]) < cp->snap;
-      if (!crowded) chain.push_back({kNone, cp->t, cp->p});
+      if (!crowded && clear_of_other_walls(cp->p, c)) chain.push_back({kNone, cp->t, cp->p});
     }
     chain.push_back({chord_end_[c], 1.0, end});
     return chain;
@@ -378,24 +421,35 @@ class BandBuilder {
         if (!(p.id != kNone && q.id != kNone && joined_by_core_edge(p.id, q.id))) {
           const Point2 mid{0.5 * (p.p.x + q.p.x), 0.5 * (p.p.y + q.p.y)};
           const int pieces = static_cast<int>(std::ceil(distance(p.p, q.p) / local_cell_size(tree_, mid)));
-          for (int j = 1; j < pieces; ++j) last = add_chain_point(graph, c, last, p.t + (q.t - p.t) * j / pieces);
+          for (int j = 1; j < pieces; ++j) {
+            const double t = p.t + (q.t - p.t) * j / pieces;
+            if (clear_of_other_walls(point_on_chord(c, t), c)) last = add_chain_point(graph, c, last, t);
+          }
         }
         const std::uint32_t id = q.id != kNone ? q.id : add_chain_point(graph, c, last, q.t);
-        if (q.id != kNone) graph.constraints.push_back({last, id});
+        if (q.id != kNone) {
+          graph.constraints.push_back({last, id});
+          if (!joined_by_core_edge(last, id)) graph.boundary_pieces.push_back({last, id});
+        }
         last = id;
       }
     }
   }
 
-  // A new point on chord c at parameter t, chained after `last`.
-  std::uint32_t add_chain_point(BandGraph& graph, std::uint32_t c, std::uint32_t last, double t) {
+  Point2 point_on_chord(std::uint32_t c, double t) const {
     const Point2& a = b_.points[c];
     const Point2& b = b_.points[chord_end_[c]];
-    graph.points.push_back(TriangulationPoint{Point2{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}, c, chord_end_[c], t});
+    return Point2{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+  }
+
+  // A new point on chord c at parameter t, chained after `last`.
+  std::uint32_t add_chain_point(BandGraph& graph, std::uint32_t c, std::uint32_t last, double t) {
+    graph.points.push_back(TriangulationPoint{point_on_chord(c, t), c, chord_end_[c], t});
     graph.mesh_node.push_back(kNone);
     graph.motion.push_back(NodeMotion{NodeMotion::Kind::Sliding, c, chord_end_[c]});
     const auto id = static_cast<std::uint32_t>(graph.points.size() - 1);
     graph.constraints.push_back({last, id});
+    graph.boundary_pieces.push_back({last, id});
     ++graph.projected;
     return id;
   }
@@ -412,6 +466,8 @@ class BandBuilder {
   std::vector<std::uint32_t> chord_;     // per boundary vertex: the chord (first vertex) it lies on
   std::vector<std::uint32_t> chord_end_; // per kept vertex: its chord's other end
   double tolerance_ = 0;
+  double wall_clearance_ = 0;             // see clear_of_other_walls
+  mutable std::vector<std::uint32_t> near_;  // scratch
 };
 
 // The core cell containing p, or kNone.
@@ -437,29 +493,44 @@ std::uint32_t core_cell_at(const Mesh& m, const Quadtree& tree, const std::vecto
   return kNone;
 }
 
-// Which triangulation regions are band: decided once per region, at the centroid of its
-// largest triangle.
-std::vector<char> band_regions(const TriangulationResult& tri, const Mesh& m, const Quadtree& tree,
-                               const std::vector<char>& core, const Geometry& g) {
+// Which triangulation regions are band. A region with a triangle on a boundary piece lies on
+// the piece's left (inside the domain) or right, which the piece's direction tells exactly;
+// the others (no piece survived the triangulation whole) are probed at the centroid of their
+// largest triangle. Either way a region in a core cell is not band.
+std::vector<char> band_regions(const TriangulationResult& tri, const BandGraph& band, const Mesh& m,
+                               const Quadtree& tree, const std::vector<char>& core, const Geometry& g) {
+  std::vector<std::array<std::uint32_t, 2>> pieces = band.boundary_pieces;
+  std::sort(pieces.begin(), pieces.end());
+  auto is_piece = [&](std::uint32_t a, std::uint32_t b) {
+    return std::binary_search(pieces.begin(), pieces.end(), std::array<std::uint32_t, 2>{a, b});
+  };
+  enum Side : char { Unknown, Inside, Outside };
+  std::vector<char> side(tri.num_regions, Unknown);
   std::vector<double> best_area(tri.num_regions, -1.0);
   std::vector<std::uint32_t> best(tri.num_regions, 0);
   for (std::uint32_t t = 0; t < tri.triangles.size(); ++t) {
-    const Point2 &a = tri.points[tri.triangles[t][0]], &b = tri.points[tri.triangles[t][1]],
-                 &c = tri.points[tri.triangles[t][2]];
+    const auto& v = tri.triangles[t];
+    const std::uint32_t r = tri.region[t];
+    for (int k = 0; k < 3 && side[r] == Unknown; ++k) {
+      if (is_piece(v[k], v[(k + 1) % 3])) side[r] = Inside;
+      else if (is_piece(v[(k + 1) % 3], v[k])) side[r] = Outside;
+    }
+    const Point2 &a = tri.points[v[0]], &b = tri.points[v[1]], &c = tri.points[v[2]];
     const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-    if (area > best_area[tri.region[t]]) {
-      best_area[tri.region[t]] = area;
-      best[tri.region[t]] = t;
+    if (area > best_area[r]) {
+      best_area[r] = area;
+      best[r] = t;
     }
   }
-  std::vector<char> band(tri.num_regions, 0);
+  std::vector<char> is_band(tri.num_regions, 0);
   for (std::uint32_t r = 0; r < tri.num_regions; ++r) {
     const auto& t = tri.triangles[best[r]];
     const Point2 centroid{(tri.points[t[0]].x + tri.points[t[1]].x + tri.points[t[2]].x) / 3,
                           (tri.points[t[0]].y + tri.points[t[1]].y + tri.points[t[2]].y) / 3};
-    band[r] = g.contains(centroid) && core_cell_at(m, tree, core, centroid) == kNone;
+    const bool inside = side[r] != Unknown ? side[r] == Inside : g.contains(centroid);
+    is_band[r] = inside && core_cell_at(m, tree, core, centroid) == kNone;
   }
-  return band;
+  return is_band;
 }
 
 // How a point the triangulation added may move: refinement's interior points freely; a
@@ -501,10 +572,15 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
   std::vector<char> core(m.num_cells());
   for (std::size_t c = 0; c < m.num_cells(); ++c) core[c] = is_core_cell(m, c, tree, geometry, nodes, options.core_margin);
 
-  const BandGraph band = BandBuilder(m, tree, geometry, nodes, core, options).build();
+  BandBuilder builder(m, tree, geometry, nodes, core, options);
+  const BandGraph band = builder.build();
   RefinementRequest refinement;
   refinement.refine_region = [&](const Point2& p) { return geometry.contains(p) && core_cell_at(m, tree, core, p) == kNone; };
   refinement.frozen = band.core_edges;
+  refinement.may_place_on_constraint = [&](const Point2& p, const std::array<std::uint32_t, 2>& ends) {
+    const std::uint32_t chord = builder.chord_of(band, ends);
+    return chord == kNone || builder.clear_of_other_walls(p, chord);
+  };
   refinement.local_size = [&](const Point2& p) { return local_cell_size(tree, p); };
   refinement.min_angle_deg = options.refine_angle_deg;
   refinement.min_edge_length = std::ldexp(tree.lattice.root_size, -tree.max_level()) / 8;
@@ -513,8 +589,7 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
   // cells, found by fuzzing), and bounds the work there.
   refinement.max_points = band.points.size() / 2 + 100;
   const TriangulationResult tri = constrained_triangulation(band.points, band.constraints, &refinement);
-  const std::vector<char> is_band = band_regions(tri, m, tree, core, geometry);
-
+  const std::vector<char> is_band = band_regions(tri, band, m, tree, core, geometry);
   // The fitted mesh: core cells with their nodes renumbered, then the band's triangles.
   FittedMesh fitted;
   Mesh& out = fitted.mesh;

@@ -2,8 +2,10 @@
 // or usage, 1 internal error.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <memory>
 #include <iostream>
@@ -61,7 +63,15 @@ void load_refinement_inputs(const mixquad::cli::Request& request, mixquad::Optio
   options.start_from = std::move(start);
 }
 
-int run(const mixquad::cli::Request& request) {
+// The test hook MIXQUAD_TEST_BREAK_MESH=1 runs this on the finished mesh before its check, so
+// the tests can see that a mesh the checker rejects is never written.
+void reverse_first_cell(mixquad::Mesh& mesh) {
+  if (mesh.num_cells() == 0) return;
+  std::reverse(mesh.cell_node.begin() + mesh.cell_offset[0], mesh.cell_node.begin() + mesh.cell_offset[1]);
+}
+
+// Meshes and writes; errors propagate to main. `outcome` learns what --report-json needs.
+int run(const mixquad::cli::Request& request, mixquad::RunOutcome& outcome, mixquad::MeshResult& result) {
   if (access(directory_of(request.output_base).c_str(), W_OK) != 0) {
     std::cerr << "mixquad: cannot write to '" << directory_of(request.output_base)
               << "' (output folder missing or not writable; see mixquad --help for -u)\n";
@@ -74,17 +84,11 @@ int run(const mixquad::cli::Request& request) {
 
   mixquad::Options options = request.options;
   load_refinement_inputs(request, options);
-  const mixquad::MeshResult result = mixquad::generate_mesh(domain, options);
-  if (request.check) {
-    const mixquad::MeshCheckReport report = request.options.fit_boundary
-                                                ? mixquad::check_fitted_mesh(result.mesh, domain)
-                                                : mixquad::check_mesh(result.mesh);
-    if (!report.valid()) {
-      std::cerr << "mixquad: internal error: the mesh of " << request.input << " is invalid: " << report.problems()
-                << "\n";
-      return kExitInternal;
-    }
-  }
+  if (std::getenv("MIXQUAD_TEST_BREAK_MESH")) options.before_check = reverse_first_cell;
+  result = mixquad::generate_mesh(domain, options);
+  for (const std::string& w : result.stats.warnings) std::cerr << "mixquad: warning: " << request.input << ": " << w << "\n";
+  outcome.result = &result;
+  if (options.check) outcome.check = result.stats.check;
   std::vector<std::string> written;
   const mixquad::CellQualityData quality =
       request.quality ? mixquad::compute_cell_quality(result.mesh) : mixquad::CellQualityData{};
@@ -106,6 +110,37 @@ int run(const mixquad::cli::Request& request) {
   return 0;
 }
 
+// Runs the request; every failure becomes one line on stderr and its exit status.
+int run_reporting_errors(const mixquad::cli::Request& request, mixquad::RunOutcome& outcome,
+                         mixquad::MeshResult& result) {
+  auto fail = [&](const char* status, const std::string& message, int code) {
+    std::cerr << message << "\n";
+    outcome.status = status;
+    outcome.error = message;
+    outcome.result = nullptr;
+    return code;
+  };
+  try {
+    return run(request, outcome, result);
+  } catch (const mixquad::InputError& e) {
+    return fail("bad input", e.what(), kExitBadInput);
+  } catch (const mixquad::InvalidMeshError& e) {
+    outcome.check = e.report();
+    return fail("invalid mesh",
+                "mixquad: internal error: the mesh of " + request.input + " failed its check (" + e.report().problems() +
+                    "); nothing was written",
+                kExitInternal);
+  } catch (const mixquad::ResourceLimitError& e) {
+    return fail("resource limit", "mixquad: " + request.input + ": " + e.what(), kExitBadInput);
+  } catch (const std::invalid_argument& e) {
+    return fail("bad input", std::string("mixquad: ") + e.what(), kExitBadInput);
+  } catch (const std::bad_alloc&) {
+    return fail("internal error", "mixquad: out of memory meshing " + request.input, kExitInternal);
+  } catch (const std::exception& e) {
+    return fail("internal error", std::string("mixquad: ") + e.what(), kExitInternal);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -118,22 +153,16 @@ int main(int argc, char** argv) {
   }
   if (request.show_help) { std::cout << request.help_text; return 0; }
   if (request.show_version) { std::cout << "mixquad " << mixquad::version() << "\n"; return 0; }
-  try {
-    return run(request);
-  } catch (const mixquad::InputError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const mixquad::ResourceLimitError& e) {
-    std::cerr << "mixquad: " << request.input << ": " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "mixquad: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "mixquad: out of memory meshing " << request.input << "\n";
-    return kExitInternal;
-  } catch (const std::exception& e) {
-    std::cerr << "mixquad: " << e.what() << "\n";
-    return kExitInternal;
+  mixquad::RunOutcome outcome;
+  mixquad::MeshResult result;
+  const int status = run_reporting_errors(request, outcome, result);
+  if (!request.report_json.empty()) {
+    try {
+      mixquad::write_run_report_json(request.report_json, request.input, outcome);
+    } catch (const std::exception& e) {
+      std::cerr << "mixquad: " << e.what() << "\n";
+      return status == 0 ? kExitBadInput : status;
+    }
   }
+  return status;
 }

@@ -43,8 +43,11 @@ po::options_description describe_options() {
       ("no-smooth", po::bool_switch(), "skip the constrained smoothing of the boundary band")
       ("staircase", po::bool_switch(), "skip boundary fitting: keep the quadtree's staircase boundary (for inspection)")
       ("check", po::bool_switch(),
-       "check the mesh before writing (orientation, conformity, fit to the input, features, coverage); "
-       "fail with exit 1 if invalid")
+       "check the mesh before writing (the default: orientation, degenerate elements, conformity, duplicate "
+       "nodes, fit to the input, features, coverage); an invalid mesh is never written: exit 1")
+      ("no-check", po::bool_switch(), "skip the check (to inspect a mesh the checker rejects)")
+      ("report-json", po::value<std::string>()->value_name("FILE"),
+       "write the checker's findings, the quality summary and the stage times to FILE as JSON")
       ("report", po::bool_switch(), "print the quality summary: angles, scaled Jacobians, histograms")
       ("verify-predicates", po::bool_switch(),
        "decide every geometric query with the kernel and with exact arithmetic; report disagreements per stage")
@@ -230,7 +233,9 @@ Request parse_command_line(int argc, const char* const* argv) {
   r.formats = parse_formats(vm);
   if (r.formats.empty() && !r.write_svg) r.formats.push_back(MeshFormat::Vtk);
   r.quality = vm["quality"].as<bool>();
-  r.check = vm["check"].as<bool>();
+  if (vm["check"].as<bool>() && vm["no-check"].as<bool>()) throw UsageError{"--check and --no-check contradict"};
+  r.options.check = !vm["no-check"].as<bool>();
+  if (vm.count("report-json")) r.report_json = vm["report-json"].as<std::string>();
   r.report = vm["report"].as<bool>();
   r.quiet = vm["quiet"].as<bool>();
   parse_refinement(vm, r);

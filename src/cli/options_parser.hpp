@@ -21,8 +21,8 @@ struct Request {
   std::vector<MeshFormat> formats;  // mesh files to write (NAME + the format's extension)
   bool write_svg = false;
   bool quality = false;
-  bool check = false;       // run the library checker on the result
   bool report = false;      // print the quality summary
+  std::string report_json;  // --report-json FILE ("" for none)
   bool quiet = false;
   bool write_oct = true;    // NAME.oct, unless --no-oct
   // Refinement inputs, read by the run (their errors name the file).

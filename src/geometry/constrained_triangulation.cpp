@@ -132,6 +132,30 @@ double angle_between_deg(const Vec& a, const Vec& b) {
   return std::atan2(std::abs(a.x * b.y - a.y * b.x), dot(a, b)) * 180.0 / M_PI;
 }
 
+// Whether c would stand closer than `clearance` to a vertex of the face it falls in or of that
+// face's neighbours: a point that close makes an edge nothing can refine (two Steiner points
+// an ulp apart, on either side of a constraint, were seen).
+bool crowds_a_vertex(const Cdt& cdt, const K::Point_2& c, Cdt::Face_handle at, double clearance) {
+  const Point2 p = rounded(c);
+  std::vector<Cdt::Face_handle> around{at};
+  for (int i = 0; i < 3; ++i)
+    if (!cdt.is_infinite(at->neighbor(i))) around.push_back(at->neighbor(i));
+  for (const Cdt::Face_handle g : around)
+    for (int i = 0; i < 3; ++i) {
+      if (cdt.is_infinite(g->vertex(i))) continue;
+      const Point2 q = position(g->vertex(i));
+      if (std::hypot(q.x - p.x, q.y - p.y) < clearance) return true;
+    }
+  return false;
+}
+
+// The input segment (two input points) a point put on the constraint edge a-b lies on.
+std::array<std::uint32_t, 2> constraint_of(Cdt::Vertex_handle a, Cdt::Vertex_handle b) {
+  return a->info().on[0] != kNone   ? a->info().on
+         : b->info().on[0] != kNone ? b->info().on
+                                    : std::array<std::uint32_t, 2>{a->info().value, b->info().value};
+}
+
 // Opens the gaps refinement leaves alone. Where two boundary points stand closer than
 // refinement may go (two loops 1e-9 apart, the mouth of a hair-thin spike), the Delaunay
 // triangle on that gap has its apex a cell away: a sliver no point insertion near the gap can
@@ -141,6 +165,9 @@ double angle_between_deg(const Vec& a, const Vec& b) {
 // The gap and the two points form a trapezoid widening from the gap to d, which recombination
 // makes one quad (angles 45 and 135 degrees at a mouth). Across channels (both walls parallel,
 // the triangles pair into long rectangles) nothing is added.
+// See GapOpener::is_hairline.
+constexpr double kHairlineFraction = 1e-6;
+
 class GapOpener {
  public:
   GapOpener(Cdt& cdt, const RefinementRequest& request) : cdt_(cdt), request_(request) {}
@@ -150,8 +177,8 @@ class GapOpener {
     const std::vector<char> selected = selected_regions(cdt_, request_);
     std::vector<Placement> placements;
     for (auto e = cdt_.finite_edges_begin(); e != cdt_.finite_edges_end(); ++e) {
-      if (cdt_.is_constrained(*e)) continue;
       const Cdt::Vertex_handle a = e->first->vertex(Cdt::cw(e->second)), b = e->first->vertex(Cdt::ccw(e->second));
+      if (cdt_.is_constrained(*e) && !is_hairline(*e)) continue;
       if (edge_length(*e) >= request_.min_edge_length || walls(a).empty() || walls(b).empty()) continue;
       for (const Cdt::Face_handle f : {e->first, e->first->neighbor(e->second)}) {
         if (cdt_.is_infinite(f) || !selected[f->info().id]) continue;
@@ -168,6 +195,14 @@ class GapOpener {
     K::Point_2 point;
     Cdt::Vertex_handle from, wall_end;
   };
+
+  // A constraint edge a millionth of the local size or shorter (the closed end of a slit a few
+  // ulps wide): the triangle on it is degenerate unless its apex comes as close, so it is
+  // opened like a gap.
+  bool is_hairline(const Cdt::Edge& e) const {
+    const Point2 a = position(e.first->vertex(Cdt::cw(e.second))), b = position(e.first->vertex(Cdt::ccw(e.second)));
+    return edge_length(e) < kHairlineFraction * request_.local_size(Point2{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)});
+  }
 
   // Constraint edges at v as (direction, far end).
   std::vector<std::pair<Vec, Cdt::Vertex_handle>> walls(Cdt::Vertex_handle v) const {
@@ -245,14 +280,19 @@ class GapOpener {
   }
 
   void insert(const Placement& p) {
-    const Cdt::Vertex_handle v = cdt_.insert(p.point);
+    // On the wall from `from` to `wall_end`: the input segment they lie on.
+    const std::array<std::uint32_t, 2> on =
+        p.from == Cdt::Vertex_handle() ? std::array<std::uint32_t, 2>{kNone, kNone} : constraint_of(p.from, p.wall_end);
+    if (on[0] != kNone && request_.may_place_on_constraint && !request_.may_place_on_constraint(rounded(p.point), on))
+      return;
+    Cdt::Locate_type type;
+    int li;
+    const Cdt::Face_handle at = cdt_.locate(p.point, type, li);
+    if (type == Cdt::FACE && crowds_a_vertex(cdt_, p.point, at, request_.min_edge_length)) return;
+    const Cdt::Vertex_handle v = cdt_.insert(p.point, at);
     if (v->info().value != kNone || v->info().on[0] != kNone || v->info().pinned) return;  // already there
     v->info().pinned = true;
-    if (p.from == Cdt::Vertex_handle()) return;
-    // On the wall from `from` to `wall_end`: the input segment they lie on.
-    v->info().on = p.from->info().on[0] != kNone       ? p.from->info().on
-                   : p.wall_end->info().on[0] != kNone ? p.wall_end->info().on
-                                                       : std::array<std::uint32_t, 2>{p.from->info().value, p.wall_end->info().value};
+    v->info().on = on;
   }
 
   Cdt& cdt_;
@@ -370,7 +410,7 @@ class Refiner {
     // Only inside the face's own region: the segment from f to c must not cross a constraint,
     // which the region label tells (labels are from this pass; new faces have none).
     if (type != Cdt::FACE || cdt_.is_infinite(at) || at->info().id != f->info().id) return false;
-    if (breaks_gap(c, at)) return false;
+    if (breaks_gap(c, at) || crowds_a_vertex(cdt_, c, at, request_.min_edge_length)) return false;
     cdt_.insert(c, at)->info().interior = true;
     return true;
   }
@@ -398,11 +438,11 @@ class Refiner {
   bool split(const Cdt::Edge& e) {
     const Cdt::Vertex_handle a = e.first->vertex(Cdt::cw(e.second)), b = e.first->vertex(Cdt::ccw(e.second));
     if (edge_length(e) < 2 * shortest_edge_near(e)) return false;
-    const Cdt::Vertex_handle v = cdt_.insert(CGAL::midpoint(a->point(), b->point()), e.first);
+    const K::Point_2 mid = CGAL::midpoint(a->point(), b->point());
     // Both ends lie on one input segment (the constraint), so the midpoint does too.
-    v->info().on = a->info().on[0] != kNone ? a->info().on
-                   : b->info().on[0] != kNone ? b->info().on
-                                              : std::array<std::uint32_t, 2>{a->info().value, b->info().value};
+    const std::array<std::uint32_t, 2> on = constraint_of(a, b);
+    if (request_.may_place_on_constraint && !request_.may_place_on_constraint(rounded(mid), on)) return false;
+    cdt_.insert(mid, e.first)->info().on = on;
     return true;
   }
 

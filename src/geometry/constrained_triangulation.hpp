@@ -37,6 +37,9 @@ struct RefinementRequest {
   // a constrained edge is split into there. Empty: gaps are left as they are, and edges are
   // split down to 2 min_edge_length.
   std::function<double(const Point2&)> local_size;
+  // Whether a point may be put on the constraint between these two input points (refinement
+  // splits, gap openings): constructed points keep clear of other walls. Empty: anywhere.
+  std::function<bool(const Point2&, const std::array<std::uint32_t, 2>&)> may_place_on_constraint;
   double min_angle_deg = 20.0;
   double min_edge_length = 0.0;  // triangles with a shorter edge are left as they are
   std::size_t max_points = 0;    // budget of added points

@@ -1,17 +1,47 @@
 #include "geometry/geometry.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "mixquad/io.hpp"
 
 namespace mixquad {
 
 std::unique_ptr<Geometry> make_geometry(const InputPolylines& input, Kernel kernel,
                                         const FeatureAngles& features) {
+  std::unique_ptr<Geometry> g;
   switch (kernel) {
-    case Kernel::Fast: return make_geometry_fast(input, features);
-    case Kernel::Epeck: return make_geometry_epeck(input, features);
-    case Kernel::Epick: break;
+    case Kernel::Fast: g = make_geometry_fast(input, features); break;
+    case Kernel::Epeck: g = make_geometry_epeck(input, features); break;
+    case Kernel::Epick: g = make_geometry_epick(input, features); break;
   }
-  return make_geometry_epick(input, features);
+  g->measure_min_separation();
+  return g;
+}
+
+void Geometry::measure_min_separation() {
+  Boundary& b = boundary_;
+  const double reach = 1e-6 * std::hypot(b.xmax - b.xmin, b.ymax - b.ymin);
+  std::vector<std::uint32_t> near;
+  for (std::uint32_t v = 0; v < b.points.size(); ++v) {
+    const Point2& p = b.points[v];
+    near.clear();
+    segments_near_box(Box{p.x - reach, p.y - reach, p.x + reach, p.y + reach}, near);
+    for (const std::uint32_t s : near) {
+      if (s == v || b.next[s] == v) continue;
+      const Point2 &a = b.points[s], &c = b.points[b.next[s]];
+      const double dx = c.x - a.x, dy = c.y - a.y, len2 = dx * dx + dy * dy;
+      const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0);
+      const double d = std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+      if (d < reach) b.min_separation = std::min(b.min_separation, d);
+    }
+  }
+}
+
+double length_tolerance(const Boundary& b) {
+  const double largest = std::max({std::abs(b.xmin), std::abs(b.xmax), std::abs(b.ymin), std::abs(b.ymax)});
+  const double ulp = std::nextafter(largest, std::numeric_limits<double>::infinity()) - largest;
+  return std::max(std::min(1e-9 * std::hypot(b.xmax - b.xmin, b.ymax - b.ymin), b.min_separation / 100), ulp);
 }
 
 namespace {

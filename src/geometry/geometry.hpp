@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,12 +28,22 @@ struct Boundary {
   std::vector<std::uint32_t> input_vertex;  // per point: index in the input file
   double xmin = 0, ymin = 0, xmax = 0, ymax = 0;
   double area = 0;                          // domain area
+  // The smallest distance from a loop vertex to a segment not incident to it, where that is
+  // below 1e-6 of the diagonal (as meshcheck.py measures it); infinity otherwise.
+  double min_separation = std::numeric_limits<double>::infinity();
 
   std::size_t num_loops() const { return loop_offset.size() - 1; }
   // Segment s runs from points[s] to its loop successor; segments and points share indices.
   std::size_t num_segments() const { return points.size(); }
   std::uint32_t segment_end(std::uint32_t s) const { return next[s]; }
 };
+
+// The length below which two points of a mesh of this boundary count as one: 1e-9 of the
+// diagonal, or a hundredth of min_separation where the input's own features are closer, and
+// never below one ulp of the largest coordinate (meshcheck.py's length tolerance). The mesh
+// checker finds duplicate and hanging nodes with it, and boundary fitting keeps the points it
+// constructs twice as far from other walls.
+double length_tolerance(const Boundary& boundary);
 
 struct ClosestPoint {
   Point2 point;
@@ -73,6 +84,9 @@ class Geometry {
   // polygon's corners): anything but touching at the corners or running along whole edges.
   virtual bool meets_convex_polygon(const Point2* polygon, int n, const std::uint32_t* first,
                                     const std::uint32_t* last) const = 0;
+
+  // Measures Boundary::min_separation with the segment queries (make_geometry calls it once).
+  void measure_min_separation();
 
  protected:
   Boundary boundary_;

@@ -62,9 +62,9 @@ void boundary_loops(const Mesh& m, const BoundaryEdges& b, MeshCheckReport& r) {
 }  // namespace
 
 MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Domain& domain) {
-  MeshCheckReport r = check_mesh(mesh);
   const Geometry& g = domain.geometry();
   const Boundary& b = g.boundary();
+  MeshCheckReport r = check_mesh(mesh, length_tolerance(b));
   r.input_loops = b.num_loops();
   const BoundaryEdges edges = boundary_edges(mesh);
   boundary_loops(mesh, edges, r);
@@ -98,6 +98,10 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Domain& domain) {
     if (g.on_boundary(centroid) || !g.contains(centroid)) ++r.cells_outside;
   }
   r.area_error = std::abs(area - b.area) / b.area;
+  double perimeter = 0;
+  for (std::uint32_t s = 0; s < b.num_segments(); ++s)
+    perimeter += std::hypot(b.points[b.next[s]].x - b.points[s].x, b.points[b.next[s]].y - b.points[s].y);
+  r.area_tolerance = std::max(r.area_tolerance, perimeter * tolerance / b.area);
   return r;
 }
 

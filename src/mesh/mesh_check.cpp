@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <sstream>
 #include <tuple>
 
@@ -47,8 +48,57 @@ bool has_reflex_corner(const Mesh& mesh, std::size_t c) {
   return false;
 }
 
+// No element at all, whatever its orientation (meshcheck.py's definition, plus flat corners):
+// a repeated node, a zero-length edge, an area of at most 1e-12 times the longest edge
+// squared, or a corner of 0 or 180 degrees.
+bool is_degenerate(const Mesh& mesh, std::size_t c) {
+  const std::uint32_t* n = mesh.cell_begin(c);
+  const std::size_t k = mesh.cell_size(c);
+  for (std::size_t i = 1; i < k; ++i)
+    if (std::find(n, n + i, n[i]) != n + i) return true;
+  double longest2 = 0;
+  for (std::size_t i = 0; i < k; ++i) {
+    const double* a = &mesh.xy[2 * n[i]];
+    const double* b = &mesh.xy[2 * n[(i + 1) % k]];
+    const double len2 = (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]);
+    if (len2 == 0) return true;
+    longest2 = std::max(longest2, len2);
+  }
+  if (std::abs(cell_signed_area(mesh, c)) <= 1e-12 * longest2) return true;
+  for (std::size_t i = 0; i < k; ++i) {
+    const double* o = &mesh.xy[2 * n[i]];
+    const double* a = &mesh.xy[2 * n[(i + k - 1) % k]];
+    const double* b = &mesh.xy[2 * n[(i + 1) % k]];
+    const double la = std::hypot(a[0] - o[0], a[1] - o[1]), lb = std::hypot(b[0] - o[0], b[1] - o[1]);
+    if (std::abs(cross(o, a, b)) <= 1e-12 * la * lb) return true;
+  }
+  return false;
+}
+
+// Nodes at the same position or within the tolerance (at least kDuplicateNodeUlps ulps of the
+// largest coordinate) of another node (counted once each but the first of a cluster).
+std::size_t count_duplicate_nodes(const Mesh& mesh, double length_tolerance) {
+  std::vector<std::pair<double, double>> pos(mesh.num_nodes());
+  double largest = 0;
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    pos[i] = {mesh.xy[2 * i], mesh.xy[2 * i + 1]};
+    largest = std::max({largest, std::abs(pos[i].first), std::abs(pos[i].second)});
+  }
+  const double tolerance = std::max(length_tolerance, kDuplicateNodeUlps * std::numeric_limits<double>::epsilon() * largest);
+  std::sort(pos.begin(), pos.end());
+  std::size_t duplicates = 0;
+  for (std::size_t i = 0; i < pos.size(); ++i)
+    for (std::size_t j = i + 1; j < pos.size() && pos[j].first - pos[i].first <= tolerance; ++j)
+      if (std::abs(pos[j].second - pos[i].second) <= tolerance) {
+        ++duplicates;
+        break;
+      }
+  return duplicates;
+}
+
 // Nodes strictly inside boundary edges, found with a uniform grid over the nodes.
-std::size_t count_hanging_nodes(const Mesh& mesh, const std::vector<std::array<std::uint32_t, 2>>& edges) {
+std::size_t count_hanging_nodes(const Mesh& mesh, const std::vector<std::array<std::uint32_t, 2>>& edges,
+                                double tolerance) {
   const std::size_t n = mesh.num_nodes();
   if (n == 0 || edges.empty()) return 0;
   double xmin = mesh.xy[0], xmax = xmin, ymin = mesh.xy[1], ymax = ymin;
@@ -73,16 +123,23 @@ std::size_t count_hanging_nodes(const Mesh& mesh, const std::vector<std::array<s
     const double* a = &mesh.xy[2 * e[0]];
     const double* b = &mesh.xy[2 * e[1]];
     const double len2 = (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]);
-    for (int cy = cell_y(std::min(a[1], b[1])); cy <= cell_y(std::max(a[1], b[1])); ++cy)
-      for (int cx = cell_x(std::min(a[0], b[0])); cx <= cell_x(std::max(a[0], b[0])); ++cx)
+    for (int cy = cell_y(std::min(a[1], b[1]) - tolerance); cy <= cell_y(std::max(a[1], b[1]) + tolerance); ++cy)
+      for (int cx = cell_x(std::min(a[0], b[0]) - tolerance); cx <= cell_x(std::max(a[0], b[0]) + tolerance); ++cx)
         for (std::uint32_t k = start[cy * g + cx]; k < start[cy * g + cx + 1]; ++k) {
           const std::uint32_t v = order[k];
           if (v == e[0] || v == e[1]) continue;
           const double* p = &mesh.xy[2 * v];
           const double t = ((p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1])) / len2;
-          if (t <= 0 || t >= 1 || std::abs(cross(a, b, p)) > 1e-12 * len2) continue;
-          // Near the edge: on it only if exactly collinear (a slit a few ulps wide puts nodes
-          // within any tolerance of the far side's edges) and strictly between its ends.
+          if (t <= 0 || t >= 1) continue;
+          // Within the tolerance of the edge's inside (meshcheck.py's rule: strictly closer than
+          // it to the edge, farther from both ends), or exactly on it between its ends.
+          const double len = std::sqrt(len2);
+          const double off = std::abs(cross(a, b, p)) / len;
+          if (off < tolerance && t * len > tolerance && (1 - t) * len > tolerance) {
+            ++hanging;
+            continue;
+          }
+          if (off > 1e-12 * len) continue;
           const Point2 pa{a[0], a[1]}, pb{b[0], b[1]}, pp{p[0], p[1]};
           const bool between = std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0]) &&
                                std::min(a[1], b[1]) <= p[1] && p[1] <= std::max(a[1], b[1]);
@@ -101,6 +158,7 @@ std::string MeshCheckReport::problems() const {
     if (v) { s << sep << name << "=" << v; sep = " "; }
   };
   item("inverted", inverted);
+  item("degenerate", degenerate);
   item("bad_edges", bad_edges);
   item("hanging_nodes", hanging_nodes);
   item("duplicate_nodes", duplicate_nodes);
@@ -113,22 +171,18 @@ std::string MeshCheckReport::problems() const {
   item("nodes_off_boundary", nodes_off_boundary);
   item("missing_features", missing_features);
   item("cells_outside", cells_outside);
-  if (area_error > 1e-6) s << sep << "area_error=" << area_error;
+  if (area_error > area_tolerance) s << sep << "area_error=" << area_error;
   return s.str();
 }
 
-MeshCheckReport check_mesh(const Mesh& mesh) {
+MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance) {
   MeshCheckReport r;
   std::vector<char> used(mesh.num_nodes(), 0);
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
-    const std::uint32_t* n = mesh.cell_begin(c);
-    const std::size_t k = mesh.cell_size(c);
-    std::vector<std::uint32_t> sorted(n, n + k);
-    std::sort(sorted.begin(), sorted.end());
-    const bool repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
-    if (repeated || cell_signed_area(mesh, c) <= 0) ++r.inverted;
-    else if (k > 3 && has_reflex_corner(mesh, c)) ++r.nonconvex;
-    for (std::size_t i = 0; i < k; ++i) used[n[i]] = 1;
+    if (is_degenerate(mesh, c)) ++r.degenerate;
+    else if (cell_signed_area(mesh, c) <= 0) ++r.inverted;
+    else if (mesh.cell_size(c) > 3 && has_reflex_corner(mesh, c)) ++r.nonconvex;
+    for (std::size_t i = 0; i < mesh.cell_size(c); ++i) used[mesh.cell_begin(c)[i]] = 1;
   }
   r.unused_nodes = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
 
@@ -143,12 +197,9 @@ MeshCheckReport check_mesh(const Mesh& mesh) {
     i = j;
   }
   r.boundary_edges = boundary.size();
-  r.hanging_nodes = count_hanging_nodes(mesh, boundary);
+  r.hanging_nodes = count_hanging_nodes(mesh, boundary, length_tolerance);
 
-  std::vector<std::pair<double, double>> pos(mesh.num_nodes());
-  for (std::size_t i = 0; i < pos.size(); ++i) pos[i] = {mesh.xy[2 * i], mesh.xy[2 * i + 1]};
-  std::sort(pos.begin(), pos.end());
-  for (std::size_t i = 1; i < pos.size(); ++i) r.duplicate_nodes += pos[i] == pos[i - 1];
+  r.duplicate_nodes = count_duplicate_nodes(mesh, length_tolerance);
   return r;
 }
 

@@ -187,8 +187,13 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   const std::vector<std::unique_ptr<LevelRequest>> requests = all_level_requests(options);
   RefinementRules rules{options.all_level, options.surface_level, 0, 0, {}, options.max_elements};
   for (const auto& r : requests) rules.requests.push_back(r.get());
+  rules.level_cap = tree.lattice.finest_resolvable_level();
+  const int requested = std::max(options.all_level, options.surface_level);
+  if (requested > rules.level_cap)
+    result.stats.warnings.push_back("level " + std::to_string(requested) + " would make cells too few ulps wide for " +
+                                    "this input's coordinates (its size is tiny against its offset); meshed at level " +
+                                    std::to_string(rules.level_cap) + " at most");
   if (options.fit_boundary) {
-    const int requested = std::max(options.all_level, options.surface_level);
     rules.feature_level_cap = std::min(kMaxDepth, requested + options.feature_extra_levels);
     rules.piece_level_cap = std::min(kMaxDepth, requested + options.piece_extra_levels);
   }
@@ -215,6 +220,12 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   } else {
     result.mesh = std::move(conforming.mesh);
   }
+  if (options.before_check) options.before_check(result.mesh);
+  if (options.check) {
+    result.stats.check = options.fit_boundary ? check_fitted_mesh(result.mesh, domain) : check_mesh(result.mesh);
+    clock.lap("check");
+    if (!result.stats.check.valid()) throw InvalidMeshError(result.stats.check);
+  }
 
   result.quadtree = snapshot_of(tree, result.mesh);
   if (verifier)
@@ -223,12 +234,6 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   result.stats.leaves = tree.size();
   result.stats.max_level = tree.max_level();
   count_cells(result.mesh, result.stats);
-#ifndef NDEBUG
-  // Debug builds check every mesh they make.
-  const MeshCheckReport check =
-      options.fit_boundary ? check_fitted_mesh(result.mesh, domain) : check_mesh(result.mesh);
-  if (!check.valid()) throw std::logic_error("mixquad made an invalid mesh: " + check.problems());
-#endif
   return result;
 }
 

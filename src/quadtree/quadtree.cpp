@@ -23,6 +23,17 @@ std::uint64_t morton_key(std::uint32_t x, std::uint32_t y) {
 
 double Lattice::unit() const { return std::ldexp(root_size, -kMaxDepth); }
 
+double Lattice::largest_coordinate() const {
+  return std::max({std::abs(origin_x), std::abs(origin_y), std::abs(origin_x + roots_x * root_size),
+                   std::abs(origin_y + roots_y * root_size)});
+}
+
+int Lattice::finest_resolvable_level() const {
+  const double ulp = std::ldexp(1.0, std::ilogb(std::max(largest_coordinate(), 1e-300)) - 52);
+  const int level = static_cast<int>(std::floor(std::log2(root_size / (kMinCellUlps * ulp))));
+  return std::clamp(level, 0, kMaxDepth);
+}
+
 Box Lattice::box(const Quadrant& q) const {
   const std::uint32_t s = q.side();
   return Box{to_x(q.x), to_y(q.y), to_x(q.x + s), to_y(q.y + s)};
@@ -46,13 +57,20 @@ Lattice Lattice::covering(double xmin, double ymin, double xmax, double ymax) {
   l.roots_x = std::max(1, static_cast<int>(std::ceil(w / l.root_size)));
   l.roots_y = std::max(1, static_cast<int>(std::ceil(h / l.root_size)));
   // Centre the grid, then snap the origin down to a multiple of the lattice unit so every
-  // lattice point is origin + integer * unit with few rounding steps. The snap can move the
-  // grid by up to one unit, so keep a unit of margin on the far side.
-  const double u = l.unit();
+  // lattice point is origin + integer * unit with few rounding steps. Far from the origin the
+  // unit may be below the coordinates' ulp: then snap to twice the ulp of the largest
+  // coordinate (a power of two), so that the lattice points of every level down to
+  // finest_resolvable_level are exact. The snap can move the grid by up to one step, so keep
+  // a step of margin on the far side.
   const double cx = 0.5 * (xmin + xmax) - 0.5 * l.roots_x * l.root_size;
   const double cy = 0.5 * (ymin + ymax) - 0.5 * l.roots_y * l.root_size;
-  l.origin_x = std::floor(cx / u) * u;
-  l.origin_y = std::floor(cy / u) * u;
+  const double reach = std::max({std::abs(cx), std::abs(cy), std::abs(cx) + (l.roots_x + 1) * l.root_size,
+                                 std::abs(cy) + (l.roots_y + 1) * l.root_size});
+  int reach_exponent = 0;
+  std::frexp(reach, &reach_exponent);  // reach < 2^reach_exponent
+  const double step = std::max(l.unit(), std::ldexp(1.0, reach_exponent - 52));
+  l.origin_x = std::floor(cx / step) * step;
+  l.origin_y = std::floor(cy / step) * step;
   if (l.origin_x + l.roots_x * l.root_size < xmax) ++l.roots_x;
   if (l.origin_y + l.roots_y * l.root_size < ymax) ++l.roots_y;
   return l;

@@ -62,7 +62,18 @@ struct Lattice {
   // rounded up to a power of two (so every lattice point is exact in double), as few roots as
   // that takes along the longer extent, the grid centred on the box.
   static Lattice covering(double xmin, double ymin, double xmax, double ymax);
+  // The deepest level whose cells are at least kMinCellUlps ulps of the lattice's largest
+  // coordinate wide (0 at least, kMaxDepth at most). Deeper, lattice points stop being
+  // exact doubles and the points constructed in a cell (projections, band points) round to
+  // neighbouring doubles: a shape a few thousand ulps wide far from the origin is meshed no
+  // finer than this.
+  int finest_resolvable_level() const;
+  // The magnitude of the largest coordinate of the lattice's extent.
+  double largest_coordinate() const;
 };
+
+// A cell of finest_resolvable_level is at least this many ulps wide.
+constexpr double kMinCellUlps = 1024;
 
 // Leaves in Morton order; for Crossing leaves the boundary segments that cross the open
 // quadrant are kept (CSR), so children only test their parent's segments.

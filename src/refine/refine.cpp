@@ -44,7 +44,7 @@ int surface_rules_level(const Quadtree& tree, std::size_t i, const Geometry& geo
 int wanted_level(const Quadtree& tree, std::size_t i, const Geometry& geometry, const RefinementRules& rules) {
   int level = surface_rules_level(tree, i, geometry, rules);
   for (const LevelRequest* r : rules.requests) level = std::max(level, r->level_for(tree.lattice, tree.leaves[i]));
-  return level;
+  return std::min(level, rules.level_cap);
 }
 
 // One pass: every leaf below its wanted level is replaced by its kept children. Children take

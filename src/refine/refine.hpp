@@ -22,6 +22,9 @@ struct RefinementRules {
   int piece_level_cap = 0;
   // The other modes (-b, -r, -w, size field, -l); not owned.
   std::vector<const LevelRequest*> requests;
+  // No leaf is split beyond this level (Lattice::finest_resolvable_level: deeper cells would
+  // be too few ulps wide for their points to be distinct doubles).
+  int level_cap = kMaxDepth;
   // More leaves than this stop refinement with ResourceLimitError.
   std::size_t max_leaves = kDefaultMaxElements;
 };

@@ -40,7 +40,10 @@ TEST_P(BalanceCase, MatchesBruteForceAndIsIdempotent) {
   refine(t, *g, RefinementRules{0, level});
   const bool was_balanced = is_balanced(t);
   EXPECT_EQ(was_balanced, balanced_by_brute_force(t));
-  balance(t, *g);
+  // Every case needs balancing: the leaves refined around the triangle lie next to leaves two
+  // or more levels coarser (otherwise the case would not exercise balance at all).
+  EXPECT_FALSE(was_balanced) << "tip " << tip << " level " << level << " is balanced before balance()";
+  EXPECT_GT(balance(t, *g), 0u);
   EXPECT_TRUE(is_balanced(t));
   EXPECT_TRUE(balanced_by_brute_force(t));
   const std::size_t leaves = t.size();

@@ -9,6 +9,10 @@
 #    passes the library checker (--check), and the independent checker
 #    (shared/tools/meshcheck.py, where /usr/bin/python3 has numpy) finds it valid: no inverted
 #    element, conforming, closed boundary, coverage, boundary fidelity, features, inside.
+# 3. A mesh the checker rejects is never written: with the test hook MIXQUAD_TEST_BREAK_MESH=1
+#    (one cell reversed before the check) the run exits 1 with one line naming the failed
+#    properties, writes no mesh, quadtree or picture, and --report-json records the findings;
+#    --no-check writes the broken mesh, and a normal run reports "status": "ok".
 # Prints "N passed, M failed"; exits non-zero on any failure.
 set -u
 src=${1:?usage: end_to_end.sh SOURCE_DIR}
@@ -71,6 +75,27 @@ for f in "$src"/data/*.poly "$shared"/data/corpus/*.poly; do
     passed=$((passed + 1))
   done
 done
+
+# 3. The check refuses a broken mesh.
+rm -f "$tmp"/broken.*
+MIXQUAD_TEST_BREAK_MESH=1 "$bin" -p "$src/data/a.poly" -s 4 -u "$tmp/broken" -v --svg --report-json "$tmp/broken.json" \
+  >"$tmp/stdout" 2>"$tmp/stderr"
+rc=$?
+if [ $rc -ne 1 ]; then fail "broken mesh" "exit $rc, expected 1"
+elif [ "$(wc -l <"$tmp/stderr")" -ne 1 ] || ! grep -q "inverted=1" "$tmp/stderr"; then fail "broken mesh" "stderr: $(cat "$tmp/stderr")"
+elif ls "$tmp"/broken.vtk "$tmp"/broken.oct "$tmp"/broken.svg >/dev/null 2>&1; then fail "broken mesh" "an output was written"
+elif ! grep -q '"status": "invalid mesh"' "$tmp/broken.json" || ! grep -q '"inverted": 1' "$tmp/broken.json"; then
+  fail "broken mesh" "report: $(head -c 300 "$tmp/broken.json")"
+else passed=$((passed + 1)); fi
+if ! MIXQUAD_TEST_BREAK_MESH=1 "$bin" -p "$src/data/a.poly" -s 4 -u "$tmp/broken" -v --no-check --quiet 2>/dev/null ||
+   [ ! -f "$tmp/broken.vtk" ]; then fail "--no-check" "the unchecked mesh was not written"
+else passed=$((passed + 1)); fi
+if ! "$bin" -p "$src/data/a.poly" -s 4 -u "$tmp/fine" -v --quiet --report-json "$tmp/fine.json" ||
+   ! grep -q '"status": "ok"' "$tmp/fine.json" || ! grep -q '"valid": true' "$tmp/fine.json"; then
+  fail "--report-json" "$(head -c 300 "$tmp/fine.json" 2>/dev/null)"
+elif [ -x /usr/bin/python3 ] && ! /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1])); assert r['elements'] > 0 and r['quality']['min_angle_deg'] > 0 and 'fit boundary' in r['stage_seconds']" "$tmp/fine.json"; then
+  fail "--report-json" "not the JSON documented"
+else passed=$((passed + 1)); fi
 [ $have_checker -eq 1 ] || echo "note: meshcheck.py not run (needs /usr/bin/python3 with numpy and ../shared)"
 echo "end_to_end: $passed passed, $failed failed"
 [ $failed -eq 0 ]

@@ -2,7 +2,9 @@
 // balanced, without duplicate nodes, and covers exactly its leaves.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <filesystem>
 
 #include "../test_support.hpp"
@@ -95,6 +97,46 @@ TEST(Pipeline, AllLevelGivesAUniformGridInsideASquare) {
   EXPECT_EQ(r.mesh.num_cells(), 64u);
   EXPECT_EQ(r.stats.quads, 64u);
   EXPECT_EQ(r.mesh.num_nodes(), 81u);
+}
+
+// Every mesh generate_mesh returns passed the checker; one made invalid on purpose (through
+// the before_check hook) is refused with InvalidMeshError naming what failed.
+TEST(Pipeline, AMeshThatFailsTheCheckIsNeverReturned) {
+  Options options;
+  options.surface_level = 4;
+  const Domain domain = Domain::from_polylines(test::make_input({test::square(0, 0, 1)}), options);
+  const MeshResult fine = generate_mesh(domain, options);
+  EXPECT_TRUE(fine.stats.check.valid());
+  EXPECT_GT(fine.stats.check.boundary_edges, 0u);  // the check ran
+
+  options.before_check = [](Mesh& mesh) {
+    std::reverse(mesh.cell_node.begin() + mesh.cell_offset[0], mesh.cell_node.begin() + mesh.cell_offset[1]);
+  };
+  try {
+    generate_mesh(domain, options);
+    FAIL() << "an inverted cell was not refused";
+  } catch (const InvalidMeshError& e) {
+    EXPECT_EQ(e.report().inverted, 1u);
+    EXPECT_NE(std::string(e.what()).find("inverted=1"), std::string::npos) << e.what();
+  }
+  // With the check off (--no-check) the broken mesh comes back, so the hook did break it.
+  options.check = false;
+  const MeshResult broken = generate_mesh(domain, options);
+  EXPECT_FALSE(check_fitted_mesh(broken.mesh, domain).valid());
+}
+
+// A shape a thousand ulps wide far from the origin is meshed no finer than its doubles can
+// resolve, with a warning, and the mesh is valid.
+TEST(Pipeline, LevelsBeyondDoublePrecisionAreCappedWithAWarning) {
+  Options options;
+  options.surface_level = 12;
+  const double x0 = 1e9, size = 1e-4;  // ulp(1e9) = 1.2e-7: the square is ~800 ulps wide
+  const Domain domain = Domain::from_polylines(test::make_input({test::square(x0, x0, size)}), options);
+  const MeshResult r = generate_mesh(domain, options);
+  EXPECT_TRUE(r.stats.check.valid()) << r.stats.check.problems();
+  ASSERT_EQ(r.stats.warnings.size(), 1u);
+  EXPECT_NE(r.stats.warnings[0].find("ulps"), std::string::npos) << r.stats.warnings[0];
+  EXPECT_LT(r.stats.max_level, 12);
 }
 
 }  // namespace

@@ -104,20 +104,35 @@ TEST(Property, RandomDomainsGiveValidMeshes) {
 }
 
 TEST(Property, SameInputAndOptionsGiveTheSameMesh) {
+  // Only building the domain may reject a random input; meshing a valid domain must work, so
+  // generate_mesh is outside the try. Seeds 1000..1019 hold nine cases of kind 0 (one star, no
+  // hole: a simple polygon by construction, always valid; the kind is the first draw of
+  // std::mt19937_64, which the standard fixes), so at least nine comparisons are made.
+  std::size_t compared = 0, rejected = 0;
   for (std::uint64_t seed = 1000; seed < 1020; ++seed) {
     Case c = random_case(seed);
     SCOPED_TRACE(c.what);
+    std::unique_ptr<Domain> d1;
     try {
-      const Domain d1 = Domain::from_polylines(c.input, c.options);
-      const Domain d2 = Domain::from_polylines(c.input, c.options);
-      const MeshResult a = generate_mesh(d1, c.options), b = generate_mesh(d2, c.options);
-      EXPECT_EQ(a.mesh.xy, b.mesh.xy);
-      EXPECT_EQ(a.mesh.cell_node, b.mesh.cell_node);
-      EXPECT_EQ(a.mesh.cell_offset, b.mesh.cell_offset);
-      EXPECT_EQ(a.quadtree.element_leaf, b.quadtree.element_leaf);
+      d1 = std::make_unique<Domain>(Domain::from_polylines(c.input, c.options));
     } catch (const InputError&) {
+      ++rejected;
+      continue;
     }
+    const Domain d2 = Domain::from_polylines(c.input, c.options);  // accepted once: must be again
+    const MeshResult a = generate_mesh(*d1, c.options), b = generate_mesh(d2, c.options);
+    ASSERT_GT(a.mesh.num_cells(), 0u);
+    EXPECT_EQ(a.mesh.xy, b.mesh.xy);
+    EXPECT_EQ(a.mesh.cell_node, b.mesh.cell_node);
+    EXPECT_EQ(a.mesh.cell_offset, b.mesh.cell_offset);
+    EXPECT_EQ(a.mesh.cell_level, b.mesh.cell_level);
+    EXPECT_EQ(a.mesh.cell_leaf, b.mesh.cell_leaf);
+    EXPECT_EQ(a.quadtree.element_leaf, b.quadtree.element_leaf);
+    ++compared;
   }
+  std::printf("determinism: %zu meshes compared, %zu random inputs rejected as invalid\n", compared, rejected);
+  ASSERT_GT(compared, 0u) << "every input was rejected: nothing was compared";
+  EXPECT_GE(compared, 9u);
 }
 
 TEST(Property, TooLargeAMeshStopsBeforeItIsBuilt) {

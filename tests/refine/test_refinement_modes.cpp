@@ -19,7 +19,7 @@ struct LeafBox {
 };
 
 std::vector<LeafBox> leaf_boxes(const QuadtreeSnapshot& s) {
-  const double unit = std::ldexp(s.root_size, -23);
+  const double unit = std::ldexp(s.root_size, -kMaxDepth);
   std::vector<LeafBox> out;
   for (const QuadtreeLeaf& l : s.leaves) {
     const double side = std::ldexp(s.root_size, -l.level);
@@ -222,14 +222,21 @@ TEST_F(QuadtreeFileTest, ListedElementsGetExactlyOneLevelFiner) {
     int deepest = 0, shallowest = 99;
     for (const LeafBox& l : after)
       if (boxes_meet(l.box, inner)) deepest = std::max(deepest, l.level), shallowest = std::min(shallowest, l.level);
+    ASSERT_LE(shallowest, deepest) << "no leaf of the new quadtree lies in quadrant " << i;
+    // The start quadtree was balanced and splitting every one of its leaves once gives a
+    // balanced tree, so balancing the split leaves never goes deeper than that: no quadrant,
+    // listed or not, ends up more than one level finer.
+    EXPECT_LE(deepest, before[i].level + 1) << "quadrant " << i << " was refined more than one level";
     if (is_listed[i]) {
       EXPECT_GE(shallowest, before[i].level + 1) << "a listed element's quadrant was not split";
+      EXPECT_EQ(deepest, before[i].level + 1) << "a listed element's quadrant is not exactly one level finer";
     } else if (shallowest > before[i].level) {
       // Split without being listed: only 2:1 balance may have asked for it.
       EXPECT_TRUE(has_edge_neighbour_at_least(after, before[i].box, before[i].level + 2))
           << "an unlisted quadrant was split without a balance reason";
+    } else {
+      EXPECT_EQ(deepest, before[i].level) << "an unlisted quadrant was split only in part";
     }
-    (void)deepest;
   }
 }
 

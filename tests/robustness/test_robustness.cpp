@@ -1,8 +1,10 @@
 // Robustness regressions against CGAL's predicates. For every input of data/robustness/ (and
 // the shared corpus's syn_* stress cases): the fast kernel's disagreements with exact
-// arithmetic (--verify-predicates) and whether its mesh is valid are recorded and printed;
-// epick, epeck and the default kernel must give valid meshes. A decision plain doubles get
-// wrong pins the default kernel down: the suite fails if the default became the fast kernel.
+// arithmetic (--verify-predicates) and whether its mesh is valid are recorded and printed,
+// and its run must end in a documented way (a checked mesh with its decisions tallied, or
+// InputError, InvalidMeshError, ResourceLimitError); epick, epeck and the default kernel must
+// give valid meshes. A decision plain doubles get wrong pins the default kernel down: the
+// suite fails if the default became the fast kernel.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -28,8 +30,12 @@ std::vector<std::string> robustness_inputs() {
 }
 
 struct Outcome {
-  bool accepted = false, valid = false;
+  bool accepted = false, meshed = false, valid = false;
+  // What stopped the run, when it did not return a mesh: the errors generate_mesh and
+  // Domain documents (InputError, ResourceLimitError, InvalidMeshError), or anything else.
+  enum class Error { None, Input, ResourceLimit, InvalidMesh, Other } error = Error::None;
   std::size_t decisions = 0, disagreements = 0;
+  bool tallies_consistent = true;  // no query disagreed more often than it was asked
   std::string problem;
 };
 
@@ -39,11 +45,25 @@ Outcome mesh_with(const std::string& file, const Options& options) {
     const Domain domain = Domain::from_file(file, options);
     o.accepted = true;
     const MeshResult r = generate_mesh(domain, options);
-    for (const PredicateCheck& c : r.stats.predicate_checks) o.decisions += c.calls, o.disagreements += c.disagreements;
+    o.meshed = true;
+    for (const PredicateCheck& c : r.stats.predicate_checks) {
+      o.decisions += c.calls, o.disagreements += c.disagreements;
+      o.tallies_consistent = o.tallies_consistent && c.calls > 0 && c.disagreements <= c.calls;
+    }
     const MeshCheckReport check = check_fitted_mesh(r.mesh, domain);
     o.valid = check.valid();
     o.problem = check.problems();
+  } catch (const InputError& e) {
+    o.error = Outcome::Error::Input;
+    o.problem = e.what();
+  } catch (const ResourceLimitError& e) {
+    o.error = Outcome::Error::ResourceLimit;
+    o.problem = e.what();
+  } catch (const InvalidMeshError& e) {
+    o.error = Outcome::Error::InvalidMesh;
+    o.problem = e.what();
   } catch (const std::exception& e) {
+    o.error = Outcome::Error::Other;
     o.problem = e.what();
   }
   return o;
@@ -70,8 +90,26 @@ TEST_P(Robustness, ExactKernelsGiveValidMeshesAndTheFastOneIsRecorded) {
     const Outcome fast = mesh_with(file, options);
     std::printf("robustness %-40s -a %d -s %d  fast: %s, %zu of %zu decisions disagreed with exact%s%s\n",
                 std::filesystem::path(file).filename().c_str(), all, surface,
-                !fast.accepted ? "input rejected" : fast.valid ? "valid mesh" : "INVALID mesh", fast.disagreements,
-                fast.decisions, fast.problem.empty() ? "" : ": ", fast.problem.c_str());
+                !fast.accepted ? "input rejected"
+                : fast.meshed  ? (fast.valid ? "valid mesh" : "INVALID mesh")
+                               : "mesh refused",
+                fast.disagreements, fast.decisions, fast.problem.empty() ? "" : ": ", fast.problem.c_str());
+    // The fast kernel may decide wrongly, but the run must end in one of the documented ways:
+    // a mesh that passed the checker (generate_mesh checks every mesh it returns), or the
+    // input rejected (InputError, while building the domain), the mesh refused by the checker
+    // (InvalidMeshError) or the size bound hit (ResourceLimitError). Never another exception.
+    EXPECT_TRUE(fast.error != Outcome::Error::Other) << "fast kernel: undocumented error: " << fast.problem;
+    if (fast.error == Outcome::Error::Input) {
+      EXPECT_FALSE(fast.accepted) << "fast kernel: InputError after the domain was built: " << fast.problem;
+    }
+    EXPECT_EQ(fast.meshed, fast.error == Outcome::Error::None);
+    if (fast.meshed) {
+      EXPECT_TRUE(fast.valid) << "fast kernel: generate_mesh returned a mesh its checker rejects: " << fast.problem;
+      // --verify-predicates compared the run's decisions with exact arithmetic.
+      EXPECT_GT(fast.decisions, 0u) << "fast kernel: no decision was checked with verify_predicates on";
+      EXPECT_LE(fast.disagreements, fast.decisions);
+      EXPECT_TRUE(fast.tallies_consistent) << "fast kernel: a query tally with no calls or more disagreements than calls";
+    }
   }
 }
 

@@ -1,0 +1,364 @@
+"""Seeded generators of tricky input families for the stress campaign (run_stress.py).
+
+Every generator takes a random.Random and returns (loops, note): loops is a list of closed
+polylines (lists of (x, y), not repeating the first point), nested by the even-odd rule (no
+hole points), and note says in a few words what was drawn. Shapes are then moved by
+`similarity` (rotation, uniform scale, offset), so that edges leave the quadtree's axes and
+vertices its lattice.
+"""
+import math
+import os
+import random
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SOURCE = os.path.normpath(os.path.join(HERE, "..", ".."))
+SHARED_CORPUS = os.path.normpath(os.path.join(SOURCE, "..", "shared", "data", "corpus"))
+
+
+def similarity(loops, rng, scale_exp=(-9, 9), max_offset_exp=9, angle=None):
+    """Rotates by a random angle, scales the shape to a size of 10^U(scale_exp) and offsets it
+    by nothing, a thousandth of its size, its size, or up to 10^max_offset_exp (at most 1e9)."""
+    pts = [p for loop in loops for p in loop]
+    cx = sum(p[0] for p in pts) / len(pts)
+    cy = sum(p[1] for p in pts) / len(pts)
+    size = max(max(p[0] for p in pts) - min(p[0] for p in pts), max(p[1] for p in pts) - min(p[1] for p in pts))
+    th = math.radians(rng.uniform(0, 360) if angle is None else angle)
+    s = 10 ** rng.uniform(*scale_exp) / size
+    kind = rng.choice(["none", "small", "size", "large"])
+    reach = {"none": 0.0, "small": 1e-3 * s * size, "size": s * size, "large": 10 ** max_offset_exp}[kind]
+    reach = min(reach, 1e9)
+    ox, oy = rng.uniform(-reach, reach), rng.uniform(-reach, reach)
+    c, si = math.cos(th), math.sin(th)
+    out = [[(((x - cx) * c - (y - cy) * si) * s + ox, ((x - cx) * si + (y - cy) * c) * s + oy) for x, y in loop]
+           for loop in loops]
+    return out, f"rotated {math.degrees(th):.3f} deg, size {s * size:.3g}, offset {ox:.3g},{oy:.3g}"
+
+
+def read_poly_loops(path):
+    """The loops of a Triangle .poly (vertices and segments; hole points are dropped, so only
+    inputs meant for the nesting rule are used)."""
+    rows = []
+    for raw in open(path, encoding="utf-8", errors="replace"):
+        line = raw.split("#", 1)[0].strip()
+        if line:
+            rows.append(line.split())
+    nv = int(rows[0][0])
+    verts = {int(r[0]): (float(r[1]), float(r[2])) for r in rows[1:1 + nv]}
+    ns = int(rows[1 + nv][0])
+    nxt = {}
+    for r in rows[2 + nv:2 + nv + ns]:
+        nxt[int(r[1])] = int(r[2])
+    loops, seen = [], set()
+    for start in nxt:
+        if start in seen:
+            continue
+        loop, v = [], start
+        while v not in seen:
+            seen.add(v)
+            loop.append(verts[v])
+            v = nxt[v]
+        loops.append(loop)
+    nholes = int(rows[2 + nv + ns][0]) if len(rows) > 2 + nv + ns else 0
+    return loops, nholes
+
+
+def corpus_files():
+    files = []
+    for folder in (os.path.join(SOURCE, "data"), SHARED_CORPUS):
+        if os.path.isdir(folder):
+            files += [os.path.join(folder, f) for f in sorted(os.listdir(folder)) if f.endswith(".poly")]
+    # The 100k-vertex circle is a benchmark, not a stress case (seconds per mesh).
+    return [f for f in files if "100k" not in f]
+
+
+def rotated_corpus(rng):
+    files = corpus_files()
+    if not files:
+        return square_with_holes(rng)
+    for _ in range(20):
+        path = rng.choice(files)
+        loops, nholes = read_poly_loops(path)
+        if nholes == 0:
+            break
+    moved, note = similarity(loops, rng)
+    return moved, os.path.basename(path) + " " + note
+
+
+def serpentine(rng):
+    """A channel running back and forth: `runs` straight runs of length L and width w between
+    walls of thickness t, starting at decimal coordinates (such as y = 85.9) that fall just
+    off the quadtree's lattice lines; turned off the axes half of the time."""
+    runs = rng.randint(2, 60)
+    length = rng.uniform(5, 50)
+    width = round(rng.uniform(0.2, 2.0), 1)
+    wall = round(width * rng.uniform(0.1, 1.0), 2) or 0.05
+    x0, y0 = round(rng.uniform(-100, 100), 1), round(rng.uniform(-100, 100), 1)
+    pitch = width + wall
+    centre = []
+    for i in range(runs):
+        y = y0 + width / 2 + i * pitch
+        xs = (x0, x0 + length) if i % 2 == 0 else (x0 + length, x0)
+        centre += [(xs[0], y), (xs[1], y)]
+    loops = [offset_polyline(centre, width / 2)]
+    note = f"serpentine runs={runs} length={length:.3g} width={width} wall={wall} at {x0},{y0}"
+    if rng.random() < 0.5:
+        loops, moved = similarity(loops, rng, scale_exp=(-3, 3))
+        note += " " + moved
+    return loops, note
+
+
+def offset_polyline(centre, h):
+    """The outline of an open polyline thickened by h on each side, with mitred corners: the
+    right-hand side forward, then the left-hand side back (counter-clockwise)."""
+    def normal(a, b):
+        dx, dy = b[0] - a[0], b[1] - a[1]
+        n = math.hypot(dx, dy)
+        return (-dy / n, dx / n)  # to the left
+    n = len(centre)
+    left = []
+    for k in range(n):
+        if k == 0:
+            nx, ny = normal(centre[0], centre[1])
+        elif k == n - 1:
+            nx, ny = normal(centre[-2], centre[-1])
+        else:
+            (ax, ay), (bx, by) = normal(centre[k - 1], centre[k]), normal(centre[k], centre[k + 1])
+            mx, my = ax + bx, ay + by
+            scale = 1.0 / (mx * ax + my * ay)  # the mitre reaches h along both normals
+            nx, ny = mx * scale, my * scale
+        left.append((nx * h, ny * h))
+    right_side = [(c[0] - d[0], c[1] - d[1]) for c, d in zip(centre, left)]
+    left_side = [(c[0] + d[0], c[1] + d[1]) for c, d in zip(centre, left)]
+    return dedupe(right_side + left_side[::-1])
+
+
+def dedupe(loop):
+    out = []
+    for p in loop:
+        if not out or p != out[-1]:
+            out.append(p)
+    if len(out) > 1 and out[0] == out[-1]:
+        out.pop()
+    return out
+
+
+def thin_rectangle(rng):
+    aspect = 10 ** rng.uniform(1, 4)
+    rect = [(0, 0), (aspect, 0), (aspect, 1), (0, 1)]
+    moved, note = similarity([rect], rng, scale_exp=(-3, 3))
+    return moved, f"rectangle {aspect:.3g}:1 " + note
+
+
+def tapering_hole(rng):
+    """A unit square far from the origin with a triangular hole whose two tips taper to far
+    below the square's size (down to below one ulp of the offset)."""
+    off = 10 ** rng.uniform(0, 9) * rng.choice([-1, 1])
+    off2 = 10 ** rng.uniform(0, 9) * rng.choice([-1, 1])
+    thick = 10 ** rng.uniform(-9, -2)
+    outer = [(off, off2), (off + 1, off2), (off + 1, off2 + 1), (off, off2 + 1)]
+    y = off2 + rng.uniform(0.3, 0.7)
+    hole = [(off + 0.1, y), (off + rng.uniform(0.3, 0.7), y - thick), (off + 0.9, y)]
+    return [outer, hole], f"tapering hole thickness {thick:.2g} at offset {off:.3g},{off2:.3g}"
+
+
+def slit(rng):
+    """A square with a thin slit cut in from one side, tapering to a point inside."""
+    w = 10 ** rng.uniform(-9, -2)
+    depth = rng.uniform(0.2, 0.9)
+    y = rng.uniform(0.2, 0.8)
+    loop = [(0, 0), (1, 0), (1, y - w / 2), (1 - depth, y), (1, y + w / 2), (1, 1), (0, 1)]
+    moved, note = similarity([loop], rng, scale_exp=(-6, 6))
+    return moved, f"slit width {w:.2g} depth {depth:.2f} " + note
+
+
+def near_touching(rng):
+    gap = 10 ** rng.uniform(-10, -2)
+    a = [(0, 0), (1, 0), (1, 1), (0, 1)]
+    shape = rng.choice(["square", "triangle", "circle"])
+    if shape == "square":
+        b = [(1 + gap, 0.2), (2, 0.2), (2, 0.8), (1 + gap, 0.8)]
+    elif shape == "triangle":
+        b = [(1 + gap, 0.5), (2, 0.1), (2, 0.9)]
+    else:
+        n = rng.randint(8, 64)
+        b = [(1.5 + gap + 0.5 * math.cos(2 * math.pi * k / n + math.pi), 0.5 + 0.5 * math.sin(2 * math.pi * k / n + math.pi))
+             for k in range(n)]
+    moved, note = similarity([a, b], rng, scale_exp=(-6, 6))
+    return moved, f"near-touching {shape} gap {gap:.2g} " + note
+
+
+def sawtooth(rng):
+    teeth = rng.randint(3, 200)
+    depth = 10 ** rng.uniform(-3, 0)
+    loop = [(0, -1), (1, -1)]
+    for k in range(teeth, -1, -1):
+        loop.append((k / teeth, 0.0))
+        if k > 0:
+            loop.append(((k - 0.5) / teeth, depth * rng.uniform(0.5, 1.0)))
+    moved, note = similarity([dedupe(loop)], rng, scale_exp=(-6, 6))
+    return moved, f"sawtooth teeth={teeth} depth={depth:.3g} " + note
+
+
+def comb(rng):
+    fingers = rng.randint(2, 100)
+    width = rng.uniform(0.05, 0.9) / fingers
+    length = rng.uniform(0.1, 3)
+    loop = [(1, -0.2), (1, 0)]
+    for k in range(fingers - 1, -1, -1):
+        x0 = (k + 0.5) / fingers - width / 2
+        loop += [(x0 + width, 0), (x0 + width, length), (x0, length), (x0, 0)]
+    loop += [(0, 0), (0, -0.2)]
+    moved, note = similarity([dedupe(loop)], rng, scale_exp=(-6, 6))
+    return moved, f"comb fingers={fingers} width={width:.3g} length={length:.3g} " + note
+
+
+def random_star(rng):
+    n = rng.randint(5, 2000)
+    loop = []
+    for k in range(n):
+        r = rng.uniform(0.2, 1.0)
+        a = 2 * math.pi * (k + rng.uniform(-0.4, 0.4)) / n
+        loop.append((r * math.cos(a), r * math.sin(a)))
+    moved, note = similarity([loop], rng, scale_exp=(-6, 6))
+    return moved, f"random star n={n} " + note
+
+
+def square_with_holes(rng):
+    """A square with random disjoint polygonal holes, some with islands inside."""
+    loops = [[(0, 0), (1, 0), (1, 1), (0, 1)]]
+    circles = []
+    for _ in range(rng.randint(1, 40)):
+        r = 10 ** rng.uniform(-3, -0.8)
+        cx, cy = rng.uniform(r, 1 - r), rng.uniform(r, 1 - r)
+        gap = 10 ** rng.uniform(-9, -3)
+        if any(math.hypot(cx - x, cy - y) < r + q + gap for x, y, q in circles) or min(cx, cy, 1 - cx, 1 - cy) < r + gap:
+            continue
+        circles.append((cx, cy, r))
+        n = rng.randint(3, 40)
+        phase = rng.uniform(0, 2 * math.pi)
+        loops.append([(cx + r * math.cos(phase + 2 * math.pi * k / n), cy + r * math.sin(phase + 2 * math.pi * k / n))
+                      for k in range(n)])
+        if rng.random() < 0.3 and n >= 4:
+            ri = r * rng.uniform(0.1, 0.8)
+            loops.append([(cx + ri * math.cos(2 * math.pi * k / n), cy + ri * math.sin(2 * math.pi * k / n)) for k in range(n)])
+    moved, note = similarity(loops, rng, scale_exp=(-6, 6))
+    return moved, f"square with {len(loops) - 1} holes and islands " + note
+
+
+def font_files():
+    roots = ["/usr/share/fonts/truetype/dejavu", "/usr/share/fonts/truetype/freefont",
+             "/usr/share/fonts/truetype/liberation2", "/usr/share/fonts/truetype/wqy"]
+    out = []
+    for root in roots:
+        if os.path.isdir(root):
+            out += [os.path.join(root, f) for f in sorted(os.listdir(root)) if f.endswith((".ttf", ".ttc"))]
+    return out
+
+
+_FONTS = {}
+
+
+def glyph(rng):
+    """A glyph outline of an installed Debian font (python3-fonttools), curves flattened."""
+    try:
+        from fontTools.ttLib import TTFont
+        from fontTools.pens.basePen import BasePen
+    except ImportError:
+        return random_star(rng)
+    files = font_files()
+    if not files:
+        return random_star(rng)
+    path = rng.choice(files)
+    if path not in _FONTS:
+        _FONTS[path] = TTFont(path, fontNumber=0, lazy=True)
+    font = _FONTS[path]
+    cmap = font.getBestCmap() or {}
+    codes = [c for c in cmap if 0x21 <= c < 0x250 or (0x4E00 <= c < 0x4E00 + 2000)]
+    if not codes:
+        return random_star(rng)
+    code = rng.choice(codes)
+    steps = rng.choice([2, 4, 8])
+
+    class Flatten(BasePen):
+        def __init__(self, glyphset):
+            super().__init__(glyphset)
+            self.loops, self.cur = [], []
+
+        def _moveTo(self, p):
+            self.cur = [p]
+
+        def _lineTo(self, p):
+            self.cur.append(p)
+
+        def _curveToOne(self, p1, p2, p3):
+            p0 = self.cur[-1]
+            for k in range(1, steps + 1):
+                t = k / steps
+                u = 1 - t
+                self.cur.append((u ** 3 * p0[0] + 3 * u * u * t * p1[0] + 3 * u * t * t * p2[0] + t ** 3 * p3[0],
+                                 u ** 3 * p0[1] + 3 * u * u * t * p1[1] + 3 * u * t * t * p2[1] + t ** 3 * p3[1]))
+
+        def _qCurveToOne(self, p1, p2):
+            p0 = self.cur[-1]
+            for k in range(1, steps + 1):
+                t = k / steps
+                u = 1 - t
+                self.cur.append((u * u * p0[0] + 2 * u * t * p1[0] + t * t * p2[0], u * u * p0[1] + 2 * u * t * p1[1] + t * t * p2[1]))
+
+        def _closePath(self):
+            loop = dedupe([(float(x), float(y)) for x, y in self.cur])
+            if len(loop) >= 3:
+                self.loops.append(loop)
+            self.cur = []
+
+        _endPath = _closePath
+
+    glyphset = font.getGlyphSet()
+    name = cmap[code]
+    pen = Flatten(glyphset)
+    glyphset[name].draw(pen)
+    if not pen.loops:
+        return random_star(rng)
+    loops = pen.loops
+    if rng.random() < 0.5:
+        moved, note = similarity(loops, rng, scale_exp=(-3, 6))
+    else:
+        moved, note = loops, "as drawn"
+    return moved, f"glyph U+{code:04X} of {os.path.basename(path)} ({steps} steps per curve) " + note
+
+
+FAMILIES = {
+    "rotated_corpus": rotated_corpus,
+    "serpentine": serpentine,
+    "thin_rectangle": thin_rectangle,
+    "tapering_hole": tapering_hole,
+    "slit": slit,
+    "near_touching": near_touching,
+    "sawtooth": sawtooth,
+    "comb": comb,
+    "random_star": random_star,
+    "square_with_holes": square_with_holes,
+    "glyph": glyph,
+}
+
+
+def write_poly(path, loops, note):
+    lines = [f"# {note}"]
+    n = sum(len(l) for l in loops)
+    lines.append(f"{n} 2 0 0")
+    k = 1
+    for loop in loops:
+        for x, y in loop:
+            lines.append(f"{k} {x!r} {y!r}")
+            k += 1
+    lines.append(f"{n} 0")
+    k, s = 1, 1
+    for loop in loops:
+        first = k
+        for i in range(len(loop)):
+            lines.append(f"{s} {first + i} {first + (i + 1) % len(loop)}")
+            s += 1
+        k += len(loop)
+    lines.append("0")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")

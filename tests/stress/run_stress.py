@@ -1,0 +1,154 @@
+#!/usr/bin/python3
+"""The stress campaign: seeded cases of every family in families.py, each meshed at a random
+option set (-s 2..9, -a 2..5 with -s), judged by mixquad's own checker (a mesh it rejects
+exits 1) and by the independent ../shared/tools/meshcheck.py (validity and the quality floors:
+every angle at least min(15, half the smallest input angle), every quad's scaled Jacobian at
+least 0.3).
+
+usage: run_stress.py BINARY [--cases N] [--seed S] [--jobs J] [--families a,b] [--keep DIR]
+                     [--timeout SEC] [--no-meshcheck]
+
+Prints one line per failing case (with the command that repeats it), a table per family
+(cases, inputs the reader rejected, failures, slowest case) and exits 0 only when no case
+failed. Inputs that mixquad rejects (exit 2: loops that touch after rounding, say) are
+counted, not failed. --keep DIR copies each failing input there, for data/robustness/.
+"""
+import argparse
+import concurrent.futures as cf
+import json
+import math
+import os
+import random
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import families  # noqa: E402
+
+MESHCHECK = os.path.join(families.SOURCE, "..", "shared", "tools", "meshcheck.py")
+OPTION_SETS = [f"-s {s}" for s in range(2, 10)] + [f"-a {a} -s {s}" for a in range(2, 6) for s in (3, 5, 7, 9)]
+
+
+def smallest_angle(loops):
+    best = 180.0
+    for loop in loops:
+        n = len(loop)
+        for k in range(n):
+            (x, y), (x1, y1), (x2, y2) = loop[k], loop[k - 1], loop[(k + 1) % n]
+            d = abs(math.degrees(math.atan2(y1 - y, x1 - x) - math.atan2(y2 - y, x2 - x))) % 360.0
+            best = min(best, d, 360.0 - d)
+    return best
+
+
+def make_case(seed, index, names):
+    rng = random.Random(seed * 1_000_003 + index)
+    family = names[index % len(names)]
+    loops, note = families.FAMILIES[family](rng)
+    opts = rng.choice(OPTION_SETS)
+    return family, loops, note, opts
+
+
+def judge(binary, case_id, family, loops, note, opts, args):
+    with tempfile.TemporaryDirectory() as tmp:
+        poly = os.path.join(tmp, f"{case_id}.poly")
+        families.write_poly(poly, loops, note)
+        base = os.path.join(tmp, "out")
+        cmd = [binary, "-p", poly, *opts.split(), "-u", base, "-v", "--quiet", "--no-oct"]
+        start = time.monotonic()
+        try:
+            r = subprocess.run(cmd, capture_output=True, text=True, timeout=args.timeout)
+        except subprocess.TimeoutExpired:
+            return keep(poly, case_id, family, opts, f"no answer in {args.timeout} s", args.timeout, args)
+        seconds = time.monotonic() - start
+        if r.returncode == 2:
+            return {"family": family, "status": "rejected", "seconds": seconds, "message": r.stderr.strip()[:200]}
+        if r.returncode != 0:
+            last = (r.stderr.strip().splitlines() or ["(no message)"])[-1][:300]
+            return keep(poly, case_id, family, opts, f"exit {r.returncode}: {last}", seconds, args)
+        if args.no_meshcheck or not os.path.exists(MESHCHECK):
+            return {"family": family, "status": "ok", "seconds": seconds}
+        try:
+            m = subprocess.run(["/usr/bin/python3", MESHCHECK, base + ".vtk", "--input", poly, "--json"],
+                               capture_output=True, text=True, timeout=args.timeout * 3)
+            rep = json.loads(m.stdout)
+        except Exception as e:  # a checker that cannot judge is a failure to look at
+            return keep(poly, case_id, family, opts, f"meshcheck failed: {e}", seconds, args)
+        problems = [k for k, v in rep["criteria"].items() if not v]
+        q = rep["quality"]
+        floor = min(15.0, smallest_angle(loops) / 2.0)
+        if q["min_angle"] is not None and q["min_angle"] < floor - 1e-9:
+            problems.append(f"min_angle {q['min_angle']:.3g} < {floor:.3g}")
+        sj = q.get("quad_scaled_jacobian_min")
+        if rep["elements"]["quad"] and sj is not None and sj < 0.3:
+            problems.append(f"quad SJ {sj:.3f} < 0.3")
+        if problems:
+            return keep(poly, case_id, family, opts, "; ".join(problems), seconds, args)
+        return {"family": family, "status": "ok", "seconds": seconds}
+
+
+def keep(poly, case_id, family, opts, problem, seconds, args):
+    kept = ""
+    if args.keep:
+        os.makedirs(args.keep, exist_ok=True)
+        kept = os.path.join(args.keep, f"{case_id}.poly")
+        shutil.copy(poly, kept)
+    return {"family": family, "status": "fail", "seconds": seconds, "message": problem, "opts": opts, "kept": kept}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("binary")
+    ap.add_argument("--cases", type=int, default=200)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--families", default=",".join(families.FAMILIES))
+    ap.add_argument("--keep", help="copy failing inputs into this folder")
+    ap.add_argument("--timeout", type=float, default=120)
+    ap.add_argument("--case", type=int, help="run only this case number (to repeat a failure)")
+    ap.add_argument("--no-meshcheck", action="store_true", help="judge by mixquad's own checker only")
+    args = ap.parse_args()
+    names = args.families.split(",")
+    unknown = [n for n in names if n not in families.FAMILIES]
+    if unknown:
+        sys.exit(f"run_stress: unknown families {unknown}; known: {', '.join(families.FAMILIES)}")
+    if not args.no_meshcheck and not os.path.exists(MESHCHECK):
+        print(f"run_stress: {MESHCHECK} not found: judging by mixquad's own checker only")
+
+    def one(i):
+        family, loops, note, opts = make_case(args.seed, i, names)
+        case_id = f"{family}_s{args.seed}_{i}"
+        result = judge(args.binary, case_id, family, loops, note, opts, args)
+        result.update(case=i, note=note, opts=opts, vertices=sum(len(l) for l in loops))
+        return result
+
+    table = {n: {"cases": 0, "rejected": 0, "fail": 0, "slowest": (0.0, "")} for n in names}
+    failures = 0
+    with cf.ThreadPoolExecutor(args.jobs) as pool:
+        for r in pool.map(one, [args.case] if args.case is not None else range(args.cases)):
+            row = table[r["family"]]
+            row["cases"] += 1
+            if r["status"] == "rejected":
+                row["rejected"] += 1
+            if r["status"] == "fail":
+                row["fail"] += 1
+                failures += 1
+                print(f"FAIL {r['family']} case {r['case']} [{r['opts']}] ({r['note']}): {r['message']}\n"
+                      f"     repeat: {sys.argv[0]} {args.binary} --seed {args.seed} --case {r['case']}"
+                      f" --families {','.join(names)}" + (f"  input: {r['kept']}" if r.get("kept") else ""),
+                      flush=True)
+            if r["seconds"] > row["slowest"][0]:
+                row["slowest"] = (r["seconds"], f"case {r['case']} [{r['opts']}] {r['vertices']} vertices")
+    print(f"\n{'family':<18} {'cases':>6} {'rejected':>9} {'failed':>7}  slowest")
+    for n in names:
+        row = table[n]
+        print(f"{n:<18} {row['cases']:>6} {row['rejected']:>9} {row['fail']:>7}  {row['slowest'][0]:.2f} s {row['slowest'][1]}")
+    meshed = sum(r["cases"] - r["rejected"] for r in table.values())
+    print(f"{meshed - failures} passed, {failures} failed, {sum(r['rejected'] for r in table.values())} rejected")
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()

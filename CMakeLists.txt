@@ -79,6 +79,7 @@ add_library(mixquad
   src/smooth/smooth.cpp
   src/geometry/constrained_triangulation.cpp
   src/mesh/mesh_check.cpp
+  src/mesh/mesh_edges.cpp
   src/mesh/domain_check.cpp
   src/mesh/quality_floors.cpp
   src/pipeline/pipeline.cpp

@@ -8,6 +8,7 @@
 
 #include "boundary/recombine.hpp"
 #include "geometry/constrained_triangulation.hpp"
+#include "mesh/mesh_edges.hpp"
 
 namespace mixquad {
 
@@ -126,31 +127,6 @@ bool is_core_cell(const Mesh& m, std::size_t c, const Quadtree& tree, const Geom
   return any_inside || tree.leaves[leaf].location == Location::Inside || g.contains(centroid);
 }
 
-// Edges of exactly one core cell, directed as in that cell (the core on their left).
-std::vector<std::array<std::uint32_t, 2>> core_boundary_edges(const Mesh& m, const std::vector<char>& core) {
-  std::vector<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t>> edges;  // lo, hi, from, to
-  for (std::size_t c = 0; c < m.num_cells(); ++c) {
-    if (!core[c]) continue;
-    const std::uint32_t* n = m.cell_begin(c);
-    const std::size_t k = m.cell_size(c);
-    for (std::size_t i = 0; i < k; ++i) {
-      const std::uint32_t a = n[i], b = n[(i + 1) % k];
-      edges.emplace_back(std::min(a, b), std::max(a, b), a, b);
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  std::vector<std::array<std::uint32_t, 2>> out;
-  for (std::size_t i = 0; i < edges.size();) {
-    std::size_t j = i + 1;
-    while (j < edges.size() && std::get<0>(edges[j]) == std::get<0>(edges[i]) &&
-           std::get<1>(edges[j]) == std::get<1>(edges[i]))
-      ++j;
-    if (j == i + 1) out.push_back({std::get<2>(edges[i]), std::get<3>(edges[i])});
-    i = j;
-  }
-  return out;
-}
-
 // The band's planar straight-line graph. Points 0..nb-1 are the boundary vertices.
 struct BandGraph {
   std::vector<TriangulationPoint> points;
@@ -219,7 +195,8 @@ class BandBuilder {
     graph.mesh_node.assign(b_.points.size(), kNone);
     graph.motion.assign(b_.points.size(), NodeMotion{NodeMotion::Kind::Fixed, 0, 0});
     kept_.assign(b_.is_feature.begin(), b_.is_feature.end());
-    const std::vector<std::array<std::uint32_t, 2>> core_edges = core_boundary_edges(m_, core_);
+    // Edges of exactly one core cell, directed as in that cell (the core on their left).
+    const std::vector<std::array<std::uint32_t, 2>> core_edges = mesh_edges(m_, &core_).boundary;
     std::vector<std::uint32_t> point_of_node(m_.num_nodes(), kNone);
     std::vector<std::uint32_t> core_boundary_nodes;
     for (const auto& e : core_edges)
@@ -259,7 +236,10 @@ class BandBuilder {
   void simplify_loops() {
     const double diag = std::hypot(b_.xmax - b_.xmin, b_.ymax - b_.ymin);
     const double largest = std::max({std::abs(b_.xmin), std::abs(b_.xmax), std::abs(b_.ymin), std::abs(b_.ymax)});
-    tolerance_ = std::max(1e-12 * diag, 4 * std::numeric_limits<double>::epsilon() * largest);
+    // A quarter of the checker's length tolerance at most: boundary nodes on a chord stay
+    // within it of the polyline even after rounding.
+    tolerance_ = std::min(std::max(1e-12 * diag, 4 * std::numeric_limits<double>::epsilon() * largest),
+                          0.25 * length_tolerance(b_));
     wall_clearance_ = std::max(kWallClearanceUlps * std::numeric_limits<double>::epsilon() * largest,
                                2 * length_tolerance(b_));
     chord_.assign(b_.points.size(), 0);
@@ -364,7 +344,7 @@ class BandBuilder {
     const Point2& b = b_.points[chord_end_[chord]];
     const double dx = b.x - a.x, dy = b.y - a.y;
     const double t = std::clamp(((c.point.x - a.x) * dx + (c.point.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
-    return ChainPoint{chord, t, Point2{a.x + t * dx, a.y + t * dy}, options_.snap_fraction * h, id};
+    return ChainPoint{chord, t, point_along(a, b, t), options_.snap_fraction * h, id};
   }
 
   bool joined_by_core_edge(std::uint32_t a, std::uint32_t b) const {
@@ -436,11 +416,7 @@ class BandBuilder {
     }
   }
 
-  Point2 point_on_chord(std::uint32_t c, double t) const {
-    const Point2& a = b_.points[c];
-    const Point2& b = b_.points[chord_end_[c]];
-    return Point2{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
-  }
+  Point2 point_on_chord(std::uint32_t c, double t) const { return point_along(b_.points[c], b_.points[chord_end_[c]], t); }
 
   // A new point on chord c at parameter t, chained after `last`.
   std::uint32_t add_chain_point(BandGraph& graph, std::uint32_t c, std::uint32_t last, double t) {

@@ -65,6 +65,14 @@ std::uint32_t label_regions(Cdt& cdt) {
 
 Point2 rounded(const K::Point_2& p) { return Point2{CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
 
+// The double nearest to v, from its exact value (CGAL::to_double of a lazy number may be an ulp
+// or two off, which puts a point constructed on a boundary segment that far off it).
+double nearest_double(const K::FT& v) {
+  const std::pair<double, double> bounds = CGAL::to_interval(CGAL::exact(v));
+  if (bounds.first == bounds.second) return bounds.first;
+  return v - K::FT(bounds.first) <= K::FT(bounds.second) - v ? bounds.first : bounds.second;
+}
+
 K::Point_2 snapped(const K::Point_2& p) {
   const Point2 r = rounded(p);
   return K::Point_2(r.x, r.y);
@@ -491,7 +499,10 @@ TriangulationResult constrained_triangulation(const std::vector<TriangulationPoi
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
     if (v->info().value != kNone) continue;
     v->info().value = static_cast<std::uint32_t>(out.points.size());
-    out.points.push_back(position(v));
+    // A point on a constraint lies on the boundary or a core edge: rounded to the nearest
+    // doubles, it stays within half an ulp of that line.
+    out.points.push_back(v->info().on[0] != kNone ? Point2{nearest_double(v->point().x()), nearest_double(v->point().y())}
+                                                  : position(v));
     out.added.push_back(TriangulationResult::Added{v->info().on, v->info().interior, v->info().pinned});
   }
   out.num_regions = label_regions(cdt);

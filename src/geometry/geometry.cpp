@@ -15,14 +15,27 @@ std::unique_ptr<Geometry> make_geometry(const InputPolylines& input, Kernel kern
     case Kernel::Epeck: g = make_geometry_epeck(input, features); break;
     case Kernel::Epick: g = make_geometry_epick(input, features); break;
   }
-  g->measure_min_separation();
+  // Closer than an ulp, doubles cannot keep a vertex off a segment (or off another vertex):
+  // the mesh would have duplicate or hanging nodes whatever it did.
+  const std::uint32_t v = g->measure_min_separation();
+  const Boundary& b = g->boundary();
+  const double largest = std::max({std::abs(b.xmin), std::abs(b.xmax), std::abs(b.ymin), std::abs(b.ymax)});
+  if (v != std::numeric_limits<std::uint32_t>::max() &&
+      b.min_separation <= std::nextafter(largest, std::numeric_limits<double>::infinity()) - largest) {
+    const std::uint32_t k = b.input_vertex[v];
+    throw InputError(input.file, k < input.point_line.size() ? input.point_line[k] : 0,
+                     "vertex " + std::to_string(k + input.index_base) +
+                         " is within one ulp of a segment not its own (or of another vertex): doubles cannot keep "
+                         "them apart at these coordinates");
+  }
   return g;
 }
 
-void Geometry::measure_min_separation() {
+std::uint32_t Geometry::measure_min_separation() {
   Boundary& b = boundary_;
   const double reach = 1e-6 * std::hypot(b.xmax - b.xmin, b.ymax - b.ymin);
   std::vector<std::uint32_t> near;
+  std::uint32_t nearest = std::numeric_limits<std::uint32_t>::max();
   for (std::uint32_t v = 0; v < b.points.size(); ++v) {
     const Point2& p = b.points[v];
     near.clear();
@@ -33,9 +46,13 @@ void Geometry::measure_min_separation() {
       const double dx = c.x - a.x, dy = c.y - a.y, len2 = dx * dx + dy * dy;
       const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0);
       const double d = std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
-      if (d < reach) b.min_separation = std::min(b.min_separation, d);
+      if (d < reach && d < b.min_separation) {
+        b.min_separation = d;
+        nearest = v;
+      }
     }
   }
+  return nearest;
 }
 
 double length_tolerance(const Boundary& b) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -37,6 +38,13 @@ struct Boundary {
   std::size_t num_segments() const { return points.size(); }
   std::uint32_t segment_end(std::uint32_t s) const { return next[s]; }
 };
+
+// The point a + t (b - a), rounded once where b - a is exact (ends within a factor of two of
+// each other, as on any short piece far from the origin): within half an ulp of the segment
+// then, where a plain a + t * (b - a) may fall an ulp or two off it.
+inline Point2 point_along(const Point2& a, const Point2& b, double t) {
+  return Point2{std::fma(t, b.x - a.x, a.x), std::fma(t, b.y - a.y, a.y)};
+}
 
 // The length below which two points of a mesh of this boundary count as one: 1e-9 of the
 // diagonal, or a hundredth of min_separation where the input's own features are closer, and
@@ -85,8 +93,9 @@ class Geometry {
   virtual bool meets_convex_polygon(const Point2* polygon, int n, const std::uint32_t* first,
                                     const std::uint32_t* last) const = 0;
 
-  // Measures Boundary::min_separation with the segment queries (make_geometry calls it once).
-  void measure_min_separation();
+  // Measures Boundary::min_separation with the segment queries (make_geometry calls it once);
+  // returns the vertex that closest to a segment not its own (UINT32_MAX if none is near).
+  std::uint32_t measure_min_separation();
 
  protected:
   Boundary boundary_;

@@ -60,7 +60,7 @@ int read_header(TextLines& text, QuadtreeSnapshot& s) {
 // root grid, after the previous leaf in Morton order and not inside it.
 void check_leaf(const TextLines& text, int line, const QuadtreeSnapshot& s, const QuadtreeLeaf& leaf,
                 const QuadtreeLeaf* previous) {
-  if (leaf.level > kMaxDepth) text.fail(line, "leaf level " + std::to_string(leaf.level) + " is above " + std::to_string(kMaxDepth));
+  if (leaf.level > kMaxLeafLevel) text.fail(line, "leaf level " + std::to_string(leaf.level) + " is above " + std::to_string(kMaxLeafLevel));
   const std::uint64_t side = std::uint64_t{1} << (kMaxDepth - leaf.level);
   if (leaf.x % side != 0 || leaf.y % side != 0) text.fail(line, "leaf corner is not aligned to its level");
   if (leaf.x + side > (std::uint64_t{1} << kMaxDepth) * s.roots_x || leaf.y + side > (std::uint64_t{1} << kMaxDepth) * s.roots_y)
@@ -83,7 +83,7 @@ int read_leaves(TextLines& text, int after_line, QuadtreeSnapshot& s) {
     leaf.x = text.index(line, 0, "leaf x");
     leaf.y = text.index(line, 1, "leaf y");
     const std::uint64_t level = text.count(line, 2, "leaf level");
-    if (level > kMaxDepth) text.fail(line.number, "leaf level " + std::to_string(level) + " is above " + std::to_string(kMaxDepth));
+    if (level > kMaxLeafLevel) text.fail(line.number, "leaf level " + std::to_string(level) + " is above " + std::to_string(kMaxLeafLevel));
     leaf.level = static_cast<std::uint8_t>(level);
     check_leaf(text, line.number, s, leaf, s.leaves.empty() ? nullptr : &s.leaves.back());
     s.leaves.push_back(leaf);

@@ -1,11 +1,13 @@
 // The fitted mesh against its domain (check_fitted_mesh).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <utility>
 
 #include "geometry/geometry.hpp"
+#include "mesh/mesh_edges.hpp"
 #include "mixquad/mesh_check.hpp"
 #include "mixquad/mixquad.hpp"
 
@@ -13,41 +15,16 @@ namespace mixquad {
 
 namespace {
 
-struct BoundaryEdges {
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;  // directed as in their cell
-};
-
-BoundaryEdges boundary_edges(const Mesh& m) {
-  std::vector<std::pair<std::uint64_t, std::pair<std::uint32_t, std::uint32_t>>> all;
-  for (std::size_t c = 0; c < m.num_cells(); ++c) {
-    const std::uint32_t* n = m.cell_begin(c);
-    const std::size_t k = m.cell_size(c);
-    for (std::size_t i = 0; i < k; ++i) {
-      const std::uint32_t a = n[i], b = n[(i + 1) % k];
-      all.push_back({(std::uint64_t{std::min(a, b)} << 32) | std::max(a, b), {a, b}});
-    }
-  }
-  std::sort(all.begin(), all.end());
-  BoundaryEdges out;
-  for (std::size_t i = 0; i < all.size();) {
-    std::size_t j = i + 1;
-    while (j < all.size() && all[j].first == all[i].first) ++j;
-    if (j == i + 1) out.edges.push_back(all[i].second);
-    i = j;
-  }
-  return out;
-}
-
 // Loops formed by the boundary edges (union-find over their nodes), and the nodes that do not
 // have exactly two boundary edges.
-void boundary_loops(const Mesh& m, const BoundaryEdges& b, MeshCheckReport& r) {
+void boundary_loops(const Mesh& m, const std::vector<std::array<std::uint32_t, 2>>& edges, MeshCheckReport& r) {
   std::vector<std::uint32_t> degree(m.num_nodes(), 0), parent(m.num_nodes());
   std::iota(parent.begin(), parent.end(), 0u);
   auto find = [&](std::uint32_t x) {
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;
   };
-  for (const auto& [a, c] : b.edges) {
+  for (const auto& [a, c] : edges) {
     ++degree[a];
     ++degree[c];
     parent[find(a)] = find(c);
@@ -59,14 +36,29 @@ void boundary_loops(const Mesh& m, const BoundaryEdges& b, MeshCheckReport& r) {
   }
 }
 
+// Whether a boundary segment passes within `tolerance` of p (a query of the segments near a
+// box that small, cheaper than a nearest-segment search).
+bool near_polyline(const Geometry& g, const Point2& p, double tolerance, std::vector<std::uint32_t>& near) {
+  near.clear();
+  g.segments_near_box(Box{p.x - tolerance, p.y - tolerance, p.x + tolerance, p.y + tolerance}, near);
+  const Boundary& b = g.boundary();
+  for (const std::uint32_t s : near) {
+    const Point2 &a = b.points[s], &c = b.points[b.next[s]];
+    const double dx = c.x - a.x, dy = c.y - a.y;
+    const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+    if (std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy)) <= tolerance) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Domain& domain) {
   const Geometry& g = domain.geometry();
   const Boundary& b = g.boundary();
-  MeshCheckReport r = check_mesh(mesh, length_tolerance(b));
+  std::vector<std::array<std::uint32_t, 2>> edges;
+  MeshCheckReport r = check_mesh(mesh, length_tolerance(b), edges);
   r.input_loops = b.num_loops();
-  const BoundaryEdges edges = boundary_edges(mesh);
   boundary_loops(mesh, edges, r);
 
   // Boundary nodes within a few rounding errors of the polyline (they are constructed on it).
@@ -74,9 +66,10 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Domain& domain) {
   const double largest = std::max({std::abs(b.xmin), std::abs(b.xmax), std::abs(b.ymin), std::abs(b.ymax)});
   const double tolerance = std::max(1e-10 * diag, 16 * std::numeric_limits<double>::epsilon() * largest);
   std::vector<char> on_boundary(mesh.num_nodes(), 0);
-  for (const auto& [a, c] : edges.edges) on_boundary[a] = on_boundary[c] = 1;
+  for (const auto& [a, c] : edges) on_boundary[a] = on_boundary[c] = 1;
+  std::vector<std::uint32_t> near;
   for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n)
-    if (on_boundary[n] && g.closest_point(Point2{mesh.xy[2 * n], mesh.xy[2 * n + 1]}).distance > tolerance)
+    if (on_boundary[n] && !near_polyline(g, Point2{mesh.xy[2 * n], mesh.xy[2 * n + 1]}, tolerance, near))
       ++r.nodes_off_boundary;
 
   std::vector<std::pair<double, double>> nodes(mesh.num_nodes());
@@ -95,7 +88,13 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Domain& domain) {
       centroid.x += mesh.xy[2 * mesh.cell_begin(c)[i]] / double(k);
       centroid.y += mesh.xy[2 * mesh.cell_begin(c)[i] + 1] / double(k);
     }
-    if (g.on_boundary(centroid) || !g.contains(centroid)) ++r.cells_outside;
+    // Only cells at the boundary can lie outside: with the boundary closed, on the polyline
+    // and one loop per input loop, and the area right, a cell away from it that lay outside
+    // would bring boundary edges of its own, and one covering a hole would close that hole's
+    // loop into interior edges.
+    bool at_boundary = false;
+    for (std::size_t i = 0; i < k && !at_boundary; ++i) at_boundary = on_boundary[mesh.cell_begin(c)[i]];
+    if (at_boundary && (g.on_boundary(centroid) || !g.contains(centroid))) ++r.cells_outside;
   }
   r.area_error = std::abs(area - b.area) / b.area;
   double perimeter = 0;

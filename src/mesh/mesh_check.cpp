@@ -6,35 +6,14 @@
 #include <cstdint>
 #include <limits>
 #include <sstream>
-#include <tuple>
 
 #include "geometry/geometry.hpp"
+#include "mesh/mesh_edges.hpp"
 #include "mixquad/quality.hpp"
 
 namespace mixquad {
 
 namespace {
-
-struct DirectedEdge {
-  std::uint32_t lo, hi;  // node indices, lo < hi
-  bool forward;          // the cell walks lo -> hi
-  bool operator<(const DirectedEdge& o) const { return std::tie(lo, hi, forward) < std::tie(o.lo, o.hi, o.forward); }
-};
-
-std::vector<DirectedEdge> all_edges(const Mesh& mesh) {
-  std::vector<DirectedEdge> edges;
-  edges.reserve(mesh.cell_node.size());
-  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
-    const std::uint32_t* n = mesh.cell_begin(c);
-    const std::size_t k = mesh.cell_size(c);
-    for (std::size_t i = 0; i < k; ++i) {
-      const std::uint32_t a = n[i], b = n[(i + 1) % k];
-      edges.push_back(DirectedEdge{std::min(a, b), std::max(a, b), a < b});
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  return edges;
-}
 
 double cross(const double* o, const double* a, const double* b) {
   return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
@@ -69,8 +48,10 @@ bool is_degenerate(const Mesh& mesh, std::size_t c) {
     const double* o = &mesh.xy[2 * n[i]];
     const double* a = &mesh.xy[2 * n[(i + k - 1) % k]];
     const double* b = &mesh.xy[2 * n[(i + 1) % k]];
-    const double la = std::hypot(a[0] - o[0], a[1] - o[1]), lb = std::hypot(b[0] - o[0], b[1] - o[1]);
-    if (std::abs(cross(o, a, b)) <= 1e-12 * la * lb) return true;
+    const double la2 = (a[0] - o[0]) * (a[0] - o[0]) + (a[1] - o[1]) * (a[1] - o[1]);
+    const double lb2 = (b[0] - o[0]) * (b[0] - o[0]) + (b[1] - o[1]) * (b[1] - o[1]);
+    const double x = cross(o, a, b);
+    if (x * x <= 1e-24 * la2 * lb2) return true;  // |sine| <= 1e-12
   }
   return false;
 }
@@ -176,6 +157,11 @@ std::string MeshCheckReport::problems() const {
 }
 
 MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance) {
+  std::vector<std::array<std::uint32_t, 2>> boundary;
+  return check_mesh(mesh, length_tolerance, boundary);
+}
+
+MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, std::vector<std::array<std::uint32_t, 2>>& boundary) {
   MeshCheckReport r;
   std::vector<char> used(mesh.num_nodes(), 0);
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
@@ -186,16 +172,9 @@ MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance) {
   }
   r.unused_nodes = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
 
-  std::vector<std::array<std::uint32_t, 2>> boundary;
-  const std::vector<DirectedEdge> edges = all_edges(mesh);
-  for (std::size_t i = 0; i < edges.size();) {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
-    const std::size_t uses = j - i;
-    if (uses > 2 || (uses == 2 && edges[i].forward == edges[i + 1].forward)) ++r.bad_edges;
-    if (uses == 1) boundary.push_back({edges[i].lo, edges[i].hi});
-    i = j;
-  }
+  MeshEdges edges = mesh_edges(mesh);
+  r.bad_edges = edges.bad;
+  boundary = std::move(edges.boundary);
   r.boundary_edges = boundary.size();
   r.hanging_nodes = count_hanging_nodes(mesh, boundary, length_tolerance);
 

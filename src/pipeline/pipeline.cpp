@@ -187,15 +187,15 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   const std::vector<std::unique_ptr<LevelRequest>> requests = all_level_requests(options);
   RefinementRules rules{options.all_level, options.surface_level, 0, 0, {}, options.max_elements};
   for (const auto& r : requests) rules.requests.push_back(r.get());
-  rules.level_cap = tree.lattice.finest_resolvable_level();
+  rules.level_cap = std::min(kMaxLeafLevel, tree.lattice.finest_resolvable_level());
   const int requested = std::max(options.all_level, options.surface_level);
   if (requested > rules.level_cap)
     result.stats.warnings.push_back("level " + std::to_string(requested) + " would make cells too few ulps wide for " +
                                     "this input's coordinates (its size is tiny against its offset); meshed at level " +
                                     std::to_string(rules.level_cap) + " at most");
   if (options.fit_boundary) {
-    rules.feature_level_cap = std::min(kMaxDepth, requested + options.feature_extra_levels);
-    rules.piece_level_cap = std::min(kMaxDepth, requested + options.piece_extra_levels);
+    rules.feature_level_cap = std::min(kMaxLeafLevel, requested + options.feature_extra_levels);
+    rules.piece_level_cap = std::min(kMaxLeafLevel, requested + options.piece_extra_levels);
   }
   enter("refine");
   refine(tree, geometry, rules);

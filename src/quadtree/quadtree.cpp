@@ -31,7 +31,7 @@ double Lattice::largest_coordinate() const {
 int Lattice::finest_resolvable_level() const {
   const double ulp = std::ldexp(1.0, std::ilogb(std::max(largest_coordinate(), 1e-300)) - 52);
   const int level = static_cast<int>(std::floor(std::log2(root_size / (kMinCellUlps * ulp))));
-  return std::clamp(level, 0, kMaxDepth);
+  return std::clamp(level, 0, kMaxLeafLevel);
 }
 
 Box Lattice::box(const Quadrant& q) const {

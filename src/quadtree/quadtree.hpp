@@ -13,8 +13,11 @@
 
 namespace mixquad {
 
-// Deepest level a quadrant can have, below the root squares.
+// Depth of the lattice below the root squares.
 constexpr int kMaxDepth = 23;
+// Deepest level a leaf can have: one above the lattice's, so that the midpoints of its sides
+// and its centre (transition patterns use them) are lattice points too.
+constexpr int kMaxLeafLevel = kMaxDepth - 1;
 // At most this many root squares along an axis (keeps lattice coordinates below 2^31).
 constexpr int kMaxRootsPerAxis = 256;
 
@@ -63,7 +66,7 @@ struct Lattice {
   // that takes along the longer extent, the grid centred on the box.
   static Lattice covering(double xmin, double ymin, double xmax, double ymax);
   // The deepest level whose cells are at least kMinCellUlps ulps of the lattice's largest
-  // coordinate wide (0 at least, kMaxDepth at most). Deeper, lattice points stop being
+  // coordinate wide (0 at least, kMaxLeafLevel at most). Deeper, lattice points stop being
   // exact doubles and the points constructed in a cell (projections, band points) round to
   // neighbouring doubles: a shape a few thousand ulps wide far from the origin is meshed no
   // finer than this.

@@ -61,7 +61,7 @@ bool covers_domain(const Quadtree& tree, const Quadrant& q, const Geometry& geom
   }
   const Quadrant& leaf = tree.leaves[static_cast<std::size_t>(lo - tree.keys.begin())];
   if (*lo == first && leaf.level == q.level) return true;
-  if (q.level >= kMaxDepth) return false;
+  if (q.level >= kMaxLeafLevel) return false;
   for (int k = 0; k < 4; ++k)
     if (!covers_domain(tree, q.child(k), geometry)) return false;
   return true;

@@ -24,7 +24,7 @@ struct RefinementRules {
   std::vector<const LevelRequest*> requests;
   // No leaf is split beyond this level (Lattice::finest_resolvable_level: deeper cells would
   // be too few ulps wide for their points to be distinct doubles).
-  int level_cap = kMaxDepth;
+  int level_cap = kMaxLeafLevel;
   // More leaves than this stop refinement with ResourceLimitError.
   std::size_t max_leaves = kDefaultMaxElements;
 };

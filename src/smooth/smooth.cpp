@@ -100,7 +100,7 @@ Point2 onto_piece(const Boundary& b, std::uint32_t ia, std::uint32_t ib, const P
   const Point2& e = b.points[ib];
   const double dx = e.x - a.x, dy = e.y - a.y;
   const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 1e-3, 1.0 - 1e-3);
-  return Point2{a.x + t * dx, a.y + t * dy};
+  return point_along(a, e, t);
 }
 
 // Moves node n towards its target if that improves its cells (see improves), trying a full,

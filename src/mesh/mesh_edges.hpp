@@ -1,0 +1,27 @@
+// The edges of a mesh, each counted once: the one place that finds which edges are shared,
+// which are on the boundary and which are used wrongly (the checker, boundary fitting).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "mixquad/mesh.hpp"
+#include "mixquad/mesh_check.hpp"
+
+namespace mixquad {
+
+struct MeshEdges {
+  std::size_t bad = 0;  // edges used by more than two cells, or by two walking it the same way
+  std::vector<std::array<std::uint32_t, 2>> boundary;  // edges of one cell, directed as it walks them
+};
+
+// The edges of the cells c with keep[c] (every cell when keep is null). Linear time: edges are
+// bucketed by their lower node, and each bucket holds a handful.
+MeshEdges mesh_edges(const Mesh& mesh, const std::vector<char>* keep = nullptr);
+
+// check_mesh, handing out the boundary edges it found too (check_fitted_mesh goes on with them).
+MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, std::vector<std::array<std::uint32_t, 2>>& boundary);
+
+}  // namespace mixquad

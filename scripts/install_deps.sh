@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # The independent mesh checker (meshcheck.py) used by the tests, and SVG to PNG.
   python3 python3-numpy python3-meshio python3-shapely librsvg2-bin
+  # The stress campaign's glyph family: whole Debian fonts, read with fontTools.
+  python3-fonttools fonts-dejavu-core fonts-freefont-ttf fonts-liberation2 fonts-wqy-microhei
   # Gmsh opens the .msh and .mesh files in the format tests.
   gmsh
   # clang 14 and its libFuzzer runtime for the fuzz targets (scripts/fuzz.sh).

@@ -51,3 +51,18 @@ set_tests_properties(cli_formats_and_modes PROPERTIES TIMEOUT 600)
 add_test(NAME install_find_package
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/find_package_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(install_find_package PROPERTIES TIMEOUT 300)
+
+# The stress campaign's regression inputs (tests/stress/regressions/MANIFEST), and a seeded
+# campaign of 120 new cases over every family (tests/stress/families.py), judged by the library
+# checker and, where ../shared is present, meshcheck.py; quality floors are reported, validity
+# must hold.
+add_test(NAME stress_regressions
+  COMMAND ${CMAKE_COMMAND} -E env MIXQUAD_BIN=$<TARGET_FILE:mixquad_cli>
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/stress/replay.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(stress_regressions PROPERTIES TIMEOUT 600)
+if(SYSTEM_PYTHON3)
+  add_test(NAME stress_campaign
+    COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/stress/run_stress.py $<TARGET_FILE:mixquad_cli>
+            --cases 120 --seed 7 --jobs 1 --validity-only --timeout 120)
+  set_tests_properties(stress_campaign PROPERTIES TIMEOUT 1200)
+endif()

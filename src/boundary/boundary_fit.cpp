@@ -39,6 +39,8 @@ double distance_to_segment(const Point2& p, const Point2& a, const Point2& b) {
   return distance(p, Point2{a.x + t * dx, a.y + t * dy});
 }
 
+constexpr double kHalf = 0.5;
+
 // Constructed boundary points keep this many ulps of the largest coordinate, and twice the
 // mesh checker's length tolerance, away from every other wall
 // (BandBuilder::clear_of_other_walls).
@@ -174,6 +176,27 @@ class BandBuilder {
     for (const std::uint32_t s : near_)
       if (chord_[s] != c && distance_to_segment(p, b_.points[s], b_.points[b_.next[s]]) <= r) return false;
     return true;
+  }
+
+  // The width of the channel or spike p (on chord c) lies in, up to `reach`: the distance to
+  // the nearest other wall running alongside (within 30 degrees of parallel) whose nearest
+  // point to p lies strictly inside it. Not the neighbouring chord at an open corner (its
+  // nearest point is the corner), nor a wall meeting this one across (a reflex corner).
+  double channel_width(const Point2& p, std::uint32_t c, double reach) const {
+    near_.clear();
+    g_.segments_near_box(Box{p.x - reach, p.y - reach, p.x + reach, p.y + reach}, near_);
+    const Point2 &ca = b_.points[c], &cb = b_.points[chord_end_[c]];
+    const double cx = cb.x - ca.x, cy = cb.y - ca.y, clen = std::hypot(cx, cy);
+    double best = reach;
+    for (const std::uint32_t s : near_) {
+      if (chord_[s] == c) continue;
+      const Point2 &a = b_.points[s], &e = b_.points[b_.next[s]];
+      const double dx = e.x - a.x, dy = e.y - a.y, len2 = dx * dx + dy * dy;
+      if (std::abs(cx * dy - cy * dx) > kHalf * clen * std::sqrt(len2)) continue;  // sin 30 deg
+      const double t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2;
+      if (t > 0 && t < 1) best = std::min(best, distance(p, Point2{a.x + t * dx, a.y + t * dy}));
+    }
+    return best;
   }
 
   // The chord a constraint of the band lies on, from its two ends (graph points): a sliding
@@ -400,7 +423,14 @@ class BandBuilder {
         const ChainEntry &p = chain[i - 1], &q = chain[i];
         if (!(p.id != kNone && q.id != kNone && joined_by_core_edge(p.id, q.id))) {
           const Point2 mid{0.5 * (p.p.x + q.p.x), 0.5 * (p.p.y + q.p.y)};
-          const int pieces = static_cast<int>(std::ceil(distance(p.p, q.p) / local_cell_size(tree_, mid)));
+          const double cell = local_cell_size(tree_, mid);
+          // Across a channel thinner than half the cells (no core cell fits in it), pieces as
+          // long as it is wide, down to a quarter cell: the triangles spanning it then have
+          // angles near 45 to 60 degrees and pair into quads, where cell-long pieces on both
+          // walls made slivers.
+          const double width = channel_width(mid, c, cell);
+          const double spacing = width < 0.5 * cell ? std::max(0.25 * cell, width) : cell;
+          const int pieces = static_cast<int>(std::ceil(distance(p.p, q.p) / spacing));
           for (int j = 1; j < pieces; ++j) {
             const double t = p.t + (q.t - p.t) * j / pieces;
             if (clear_of_other_walls(point_on_chord(c, t), c)) last = add_chain_point(graph, c, last, t);

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The guarantee matrix judged by the independent checker: shared/tools/mesh_matrix.py runs
-# mixquad over every bundled and shared corpus input at the given levels and has meshcheck.py
+# The guarantee matrix judged by the independent checker: meshcheck_matrix.py runs mixquad over
+# every bundled and shared corpus input at the given levels and has shared/tools/meshcheck.py
 # check each mesh (full validity: fitted boundary, features, coverage, inside) and the quality
 # floors (quads' scaled Jacobian >= 0.3, angles >= min(15, half the smallest input angle)).
 #   MIXQUAD_BIN=build/mixquad tests/boundary/meshcheck_matrix.sh SOURCE_DIR [OPTS...]
@@ -11,8 +11,8 @@ src=${1:?usage: meshcheck_matrix.sh SOURCE_DIR [OPTS...]}
 shift
 bin=${MIXQUAD_BIN:?set MIXQUAD_BIN to the mixquad binary}
 shared=${MIXQUAD_SHARED_DIR:-$src/../shared}
-if [ ! -f "$shared/tools/mesh_matrix.py" ] || ! /usr/bin/python3 -c 'import numpy' 2>/dev/null; then
-  echo "skipped: needs /usr/bin/python3 with numpy and $shared/tools/mesh_matrix.py"
+if [ ! -f "$shared/tools/meshcheck.py" ] || ! /usr/bin/python3 -c 'import numpy' 2>/dev/null; then
+  echo "skipped: needs /usr/bin/python3 with numpy and $shared/tools/meshcheck.py"
   exit 77
 fi
 if [ $# -eq 0 ]; then
@@ -20,5 +20,5 @@ if [ $# -eq 0 ]; then
 fi
 opts=()
 for o in "$@"; do opts+=(--opts "$o"); done
-exec /usr/bin/python3 "$shared/tools/mesh_matrix.py" "$bin" --inputs "$shared/data/corpus" "$src/data" \
-  "${opts[@]}" --require valid --min-angle 15 --min-sj 0.3 --jobs 2 --timeout 300
+exec /usr/bin/python3 "$src/tests/boundary/meshcheck_matrix.py" "$bin" "$shared/tools/meshcheck.py" \
+  --inputs "$shared/data/corpus" "$src/data" "${opts[@]}" --min-angle 15 --min-sj 0.3 --jobs 2 --timeout 300

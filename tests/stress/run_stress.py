@@ -10,7 +10,8 @@ usage: run_stress.py BINARY [--cases N] [--seed S] [--jobs J] [--families a,b] [
 
 Prints one line per failing case (with the command that repeats it), a table per family
 (cases, inputs the reader rejected, failures, slowest case) and exits 0 only when no case
-failed. Inputs that mixquad rejects (exit 2: loops that touch after rounding, say) are
+failed (with --validity-only, quality floors missed are listed as "floor" lines and counted, but
+do not fail). Inputs that mixquad rejects (exit 2: loops that touch after rounding, say) are
 counted, not failed. --keep DIR copies each failing input there, for data/robustness/.
 """
 import argparse
@@ -77,16 +78,18 @@ def judge(binary, case_id, family, loops, note, opts, args):
         except Exception as e:  # a checker that cannot judge is a failure to look at
             return keep(poly, case_id, family, opts, f"meshcheck failed: {e}", seconds, args)
         problems = [k for k, v in rep["criteria"].items() if not v]
+        floors = []
         q = rep["quality"]
         floor = min(15.0, smallest_angle(loops) / 2.0)
         if q["min_angle"] is not None and q["min_angle"] < floor - 1e-9:
-            problems.append(f"min_angle {q['min_angle']:.3g} < {floor:.3g}")
+            floors.append(f"min_angle {q['min_angle']:.3g} < {floor:.3g}")
         sj = q.get("quad_scaled_jacobian_min")
         if rep["elements"]["quad"] and sj is not None and sj < 0.3:
-            problems.append(f"quad SJ {sj:.3f} < 0.3")
-        if problems:
-            return keep(poly, case_id, family, opts, "; ".join(problems), seconds, args)
-        return {"family": family, "status": "ok", "seconds": seconds}
+            floors.append(f"quad SJ {sj:.3f} < 0.3")
+        if problems or (floors and not args.validity_only):
+            return keep(poly, case_id, family, opts, "; ".join(problems + floors), seconds, args)
+        return {"family": family, "status": "floor" if floors else "ok", "seconds": seconds,
+                "message": "; ".join(floors)}
 
 
 def keep(poly, case_id, family, opts, problem, seconds, args):
@@ -109,6 +112,8 @@ def main():
     ap.add_argument("--timeout", type=float, default=120)
     ap.add_argument("--case", type=int, help="run only this case number (to repeat a failure)")
     ap.add_argument("--no-meshcheck", action="store_true", help="judge by mixquad's own checker only")
+    ap.add_argument("--validity-only", action="store_true",
+                    help="report quality floors missed, but fail only on invalid meshes, errors and time-outs")
     args = ap.parse_args()
     names = args.families.split(",")
     unknown = [n for n in names if n not in families.FAMILIES]
@@ -124,7 +129,7 @@ def main():
         result.update(case=i, note=note, opts=opts, vertices=sum(len(l) for l in loops))
         return result
 
-    table = {n: {"cases": 0, "rejected": 0, "fail": 0, "slowest": (0.0, "")} for n in names}
+    table = {n: {"cases": 0, "rejected": 0, "fail": 0, "floor": 0, "slowest": (0.0, "")} for n in names}
     failures = 0
     with cf.ThreadPoolExecutor(args.jobs) as pool:
         for r in pool.map(one, [args.case] if args.case is not None else range(args.cases)):
@@ -132,6 +137,9 @@ def main():
             row["cases"] += 1
             if r["status"] == "rejected":
                 row["rejected"] += 1
+            if r["status"] == "floor":
+                row["floor"] += 1
+                print(f"floor {r['family']} case {r['case']} [{r['opts']}]: {r['message']}", flush=True)
             if r["status"] == "fail":
                 row["fail"] += 1
                 failures += 1
@@ -141,10 +149,11 @@ def main():
                       flush=True)
             if r["seconds"] > row["slowest"][0]:
                 row["slowest"] = (r["seconds"], f"case {r['case']} [{r['opts']}] {r['vertices']} vertices")
-    print(f"\n{'family':<18} {'cases':>6} {'rejected':>9} {'failed':>7}  slowest")
+    print(f"\n{'family':<18} {'cases':>6} {'rejected':>9} {'failed':>7} {'floors':>7}  slowest")
     for n in names:
         row = table[n]
-        print(f"{n:<18} {row['cases']:>6} {row['rejected']:>9} {row['fail']:>7}  {row['slowest'][0]:.2f} s {row['slowest'][1]}")
+        print(f"{n:<18} {row['cases']:>6} {row['rejected']:>9} {row['fail']:>7} {row['floor']:>7}  "
+              f"{row['slowest'][0]:.2f} s {row['slowest'][1]}")
     meshed = sum(r["cases"] - r["rejected"] for r in table.values())
     print(f"{meshed - failures} passed, {failures} failed, {sum(r['rejected'] for r in table.values())} rejected")
     sys.exit(1 if failures else 0)

@@ -82,6 +82,7 @@ add_library(mixquad
   src/mesh/mesh_edges.cpp
   src/mesh/domain_check.cpp
   src/mesh/quality_floors.cpp
+  src/pipeline/domain.cpp
   src/pipeline/pipeline.cpp
   src/pipeline/report_json.cpp
 )

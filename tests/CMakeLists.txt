@@ -66,3 +66,10 @@ if(SYSTEM_PYTHON3)
             --cases 120 --seed 7 --jobs 1 --validity-only --timeout 120)
   set_tests_properties(stress_campaign PROPERTIES TIMEOUT 1200)
 endif()
+
+# The include graph of src/ points one way (core, io and quality, geometry, quadtree, mesh,
+# refine, balance, conform, boundary, smooth, pipeline, cli): tests/layers/check_layers.py.
+find_program(ANY_PYTHON3 python3)
+if(ANY_PYTHON3)
+  add_test(NAME include_layers COMMAND ${ANY_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py ${PROJECT_SOURCE_DIR})
+endif()

@@ -40,7 +40,7 @@ struct MeshCheckReport {
   double area_error = 0;                // |mesh area - domain area| / domain area
   // The area error the boundary-node tolerance allows: 1e-6, or more where boundary nodes
   // may lie that far off the polyline because doubles are that coarse (a shape a few
-  // thousand ulps wide far from the origin): perimeter x node tolerance / area.
+  // thousand ulps wide far from the origin): perimeter x node tolerance / area, at most 1e-3.
   double area_tolerance = 1e-6;
 
   bool valid() const {

@@ -24,7 +24,7 @@
 #include "conform/conform.hpp"
 #include "geometry/geometry.hpp"
 #include "quadtree/quadtree.hpp"
-#include "smooth/smooth.hpp"
+#include "core/node_motion.hpp"
 
 namespace mixquad {
 

@@ -1,23 +1,12 @@
 #include "boundary/recombine.hpp"
 
+#include "core/measures.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <tuple>
 
 namespace mixquad {
-
-double worst_corner_jacobian(const std::vector<double>& xy, const std::uint32_t* nodes, int n) {
-  double worst = 1.0;
-  for (int i = 0; i < n; ++i) {
-    const double* o = &xy[2 * nodes[i]];
-    const double* a = &xy[2 * nodes[(i + 1) % n]];
-    const double* b = &xy[2 * nodes[(i + n - 1) % n]];
-    const double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
-    const double len = std::sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
-    worst = std::min(worst, len > 0 ? (ux * vy - uy * vx) / len : -1.0);
-  }
-  return worst;
-}
 
 namespace {
 
@@ -59,10 +48,10 @@ std::vector<Candidate> candidates(const std::vector<double>& xy, const std::vect
     const std::uint32_t a = te[e.corner], b = te[(e.corner + 1) % 3], c = te[(e.corner + 2) % 3];
     const std::uint32_t d = tris[f.triangle][(f.corner + 2) % 3];
     const std::array<std::uint32_t, 4> quad{a, d, b, c};
-    const double score = worst_corner_jacobian(xy, quad.data(), 4);
+    const double score = worst_corner_sine(xy.data(), quad.data(), 4);
     if (score < min_jacobian) continue;
-    const bool sliver = worst_corner_jacobian(xy, te.data(), 3) < kSliverSine ||
-                        worst_corner_jacobian(xy, tris[f.triangle].data(), 3) < kSliverSine;
+    const bool sliver = worst_corner_sine(xy.data(), te.data(), 3) < kSliverSine ||
+                        worst_corner_sine(xy.data(), tris[f.triangle].data(), 3) < kSliverSine;
     out.push_back(Candidate{sliver, score, e.triangle, f.triangle, quad});
   }
   // Slivers first (a gap's triangle and its trapezoid partner), then best quads first.

@@ -19,8 +19,5 @@ struct PolygonList {
 void recombine_triangles(const std::vector<double>& xy, const std::vector<std::array<std::uint32_t, 3>>& triangles,
                          double min_jacobian, PolygonList& out);
 
-// Worst corner scaled Jacobian of a polygon (counter-clockwise nodes): the smallest sine of its
-// corner angles, negative at a reflex corner.
-double worst_corner_jacobian(const std::vector<double>& xy, const std::uint32_t* nodes, int n);
 
 }  // namespace mixquad

@@ -2,7 +2,7 @@
 // refinement shapes. Included only by the per-kernel translation units.
 #pragma once
 
-#include "quadtree/quadtree.hpp"
+#include "core/box.hpp"
 
 namespace mixquad {
 

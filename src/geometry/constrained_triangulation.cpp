@@ -1,5 +1,7 @@
 #include "geometry/constrained_triangulation.hpp"
 
+#include "core/measures.hpp"
+
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Spatial_sort_traits_adapter_2.h>
@@ -94,11 +96,6 @@ double edge_length(const Cdt::Edge& e) {
   return std::hypot(b.x - a.x, b.y - a.y);
 }
 
-double angle_at(const Point2& o, const Point2& a, const Point2& b) {
-  const double ux = a.x - o.x, uy = a.y - o.y, vx = b.x - o.x, vy = b.y - o.y;
-  return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
-}
-
 // Area and centroid on the rounded positions: they only choose and place a region's probe.
 double triangle_area(Cdt::Face_handle f) {
   const Point2 a = position(f->vertex(0)), b = position(f->vertex(1)), c = position(f->vertex(2));
@@ -137,7 +134,7 @@ Vec unit(const Point2& from, const Point2& to) {
 }
 double dot(const Vec& a, const Vec& b) { return a.x * b.x + a.y * b.y; }
 double angle_between_deg(const Vec& a, const Vec& b) {
-  return std::atan2(std::abs(a.x * b.y - a.y * b.x), dot(a, b)) * 180.0 / M_PI;
+  return corner_angle_deg(Point2{0, 0}, Point2{a.x, a.y}, Point2{b.x, b.y});
 }
 
 // Whether c would stand closer than `clearance` to a vertex of the face it falls in or of that
@@ -359,7 +356,7 @@ class Refiner {
       double worst_angle = 180;
       double shortest = std::numeric_limits<double>::infinity();
       for (int i = 0; i < 3; ++i) {
-        const double a = angle_at(p[i], p[(i + 1) % 3], p[(i + 2) % 3]);
+        const double a = corner_angle_deg(p[i], p[(i + 1) % 3], p[(i + 2) % 3]);
         if (a < worst_angle) worst_angle = a, worst = i;
         shortest = std::min(shortest, std::hypot(p[(i + 1) % 3].x - p[i].x, p[(i + 1) % 3].y - p[i].y));
       }

@@ -15,17 +15,18 @@ std::unique_ptr<Geometry> make_geometry(const InputPolylines& input, Kernel kern
     case Kernel::Epeck: g = make_geometry_epeck(input, features); break;
     case Kernel::Epick: g = make_geometry_epick(input, features); break;
   }
-  // Closer than an ulp, doubles cannot keep a vertex off a segment (or off another vertex):
-  // the mesh would have duplicate or hanging nodes whatever it did.
+  // Within an ulp and a half, doubles cannot keep a vertex off a segment (or off another
+  // vertex): the mesh would have duplicate or hanging nodes (by meshcheck.py's one-ulp
+  // tolerance, whose distances round too) whatever it did. A slit two ulps wide is meshed.
   const std::uint32_t v = g->measure_min_separation();
   const Boundary& b = g->boundary();
   const double largest = std::max({std::abs(b.xmin), std::abs(b.xmax), std::abs(b.ymin), std::abs(b.ymax)});
   if (v != std::numeric_limits<std::uint32_t>::max() &&
-      b.min_separation <= std::nextafter(largest, std::numeric_limits<double>::infinity()) - largest) {
+      b.min_separation <= 1.5 * (std::nextafter(largest, std::numeric_limits<double>::infinity()) - largest)) {
     const std::uint32_t k = b.input_vertex[v];
     throw InputError(input.file, k < input.point_line.size() ? input.point_line[k] : 0,
                      "vertex " + std::to_string(k + input.index_base) +
-                         " is within one ulp of a segment not its own (or of another vertex): doubles cannot keep "
+                         " is within 1.5 ulps of a segment not its own (or of another vertex): doubles cannot keep "
                          "them apart at these coordinates");
   }
   return g;

@@ -15,7 +15,7 @@
 
 #include "mixquad/input.hpp"
 #include "mixquad/options.hpp"
-#include "quadtree/quadtree.hpp"
+#include "core/box.hpp"
 
 namespace mixquad {
 

@@ -4,7 +4,7 @@
 
 #include "atomic_file.hpp"
 #include "mixquad/refinement_files.hpp"
-#include "quadtree/quadtree.hpp"
+#include "core/lattice.hpp"
 #include "text_lines.hpp"
 
 namespace mixquad {

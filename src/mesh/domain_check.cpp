@@ -9,11 +9,14 @@
 #include "geometry/geometry.hpp"
 #include "mesh/mesh_edges.hpp"
 #include "mixquad/mesh_check.hpp"
-#include "mixquad/mixquad.hpp"
+#include "mesh/domain_check.hpp"
+#include "mixquad/quality.hpp"
 
 namespace mixquad {
 
 namespace {
+
+constexpr double kMaxAreaTolerance = 1e-3;
 
 // Loops formed by the boundary edges (union-find over their nodes), and the nodes that do not
 // have exactly two boundary edges.
@@ -53,8 +56,7 @@ bool near_polyline(const Geometry& g, const Point2& p, double tolerance, std::ve
 
 }  // namespace
 
-MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Domain& domain) {
-  const Geometry& g = domain.geometry();
+MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
   const Boundary& b = g.boundary();
   std::vector<std::array<std::uint32_t, 2>> edges;
   MeshCheckReport r = check_mesh(mesh, length_tolerance(b), edges);
@@ -100,7 +102,9 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Domain& domain) {
   double perimeter = 0;
   for (std::uint32_t s = 0; s < b.num_segments(); ++s)
     perimeter += std::hypot(b.points[b.next[s]].x - b.points[s].x, b.points[b.next[s]].y - b.points[s].y);
-  r.area_tolerance = std::max(r.area_tolerance, perimeter * tolerance / b.area);
+  // Never above a thousandth (meshcheck.py's coverage tolerance): a shape so few ulps wide that
+  // rounding its boundary nodes moves more area is refused rather than meshed that loosely.
+  r.area_tolerance = std::clamp(perimeter * tolerance / b.area, r.area_tolerance, kMaxAreaTolerance);
   return r;
 }
 

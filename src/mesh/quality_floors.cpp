@@ -3,17 +3,14 @@
 #include <sstream>
 #include <vector>
 
+#include "core/measures.hpp"
 #include "geometry/geometry.hpp"
 #include "mixquad/mesh_check.hpp"
-#include "mixquad/mixquad.hpp"
+#include "mesh/domain_check.hpp"
+#include "mixquad/quality.hpp"
 
 namespace mixquad {
 namespace {
-
-double corner_angle_deg(const Point2& o, const Point2& a, const Point2& b) {
-  const double ux = a.x - o.x, uy = a.y - o.y, vx = b.x - o.x, vy = b.y - o.y;
-  return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
-}
 
 // The wedge of an input vertex whose angle on the domain side is below twice the floor: the
 // triangle it makes with its two neighbours, and that angle.
@@ -70,8 +67,8 @@ std::string QualityFloorReport::problems() const {
   return s.str();
 }
 
-QualityFloorReport check_quality_floors(const Mesh& mesh, const Domain& domain) {
-  const std::vector<SmallInputAngle> wedges = small_input_angles(domain.geometry().boundary());
+QualityFloorReport check_quality_floors(const Mesh& mesh, const Geometry& geometry) {
+  const std::vector<SmallInputAngle> wedges = small_input_angles(geometry.boundary());
   QualityFloorReport r;
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
     if (mesh.cell_type(c) == CellType::Quad) {

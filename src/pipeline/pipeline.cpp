@@ -13,6 +13,7 @@
 #include "conform/conform.hpp"
 #include "geometry/geometry.hpp"
 #include "geometry/verifying_geometry.hpp"
+#include "mesh/domain_check.hpp"
 #include "mixquad/mixquad.hpp"
 #include "quadtree/subdivide.hpp"
 #include "refine/level_requests.hpp"
@@ -20,41 +21,6 @@
 #include "smooth/smooth.hpp"
 
 namespace mixquad {
-
-struct Domain::Impl {
-  InputPolylines input;
-  std::unique_ptr<Geometry> geometry;
-};
-
-Domain::Domain(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-Domain::Domain(Domain&&) noexcept = default;
-Domain& Domain::operator=(Domain&&) noexcept = default;
-Domain::~Domain() = default;
-
-Domain Domain::from_file(const std::string& path, const Options& options) {
-  return from_polylines(read_input(path), options);
-}
-
-Domain Domain::from_polylines(InputPolylines input, const Options& options) {
-  if (input.loops.empty()) assemble_loops(input);
-  auto impl = std::make_unique<Impl>();
-  impl->geometry = make_geometry(input, options.kernel, options.features);
-  impl->input = std::move(input);
-  return Domain(std::move(impl));
-}
-
-const InputPolylines& Domain::input() const { return impl_->input; }
-const std::vector<std::string>& Domain::warnings() const { return impl_->geometry->warnings(); }
-std::size_t Domain::num_loops() const { return impl_->geometry->boundary().num_loops(); }
-std::size_t Domain::num_vertices() const { return impl_->geometry->boundary().points.size(); }
-double Domain::area() const { return impl_->geometry->boundary().area; }
-const Geometry& Domain::geometry() const { return *impl_->geometry; }
-
-std::size_t Domain::num_features() const {
-  std::size_t n = 0;
-  for (std::uint8_t f : impl_->geometry->boundary().is_feature) n += f;
-  return n;
-}
 
 double MeshStats::total_seconds() const {
   double t = 0;
@@ -82,6 +48,16 @@ class StageClock {
 
 // Band triangle pairs become a quad only if every corner's scaled Jacobian reaches this.
 constexpr double kMinRecombinedQuadJacobian = 0.4;
+
+// Debug builds check each stage's promise as it hands over; release builds leave it to the
+// final check.
+template <class Holds>
+void check_invariant([[maybe_unused]] Holds&& holds, [[maybe_unused]] const char* stage,
+                     [[maybe_unused]] const char* promise) {
+#ifndef NDEBUG
+  if (!holds()) throw std::logic_error(std::string("after ") + stage + ": not " + promise);
+#endif
+}
 
 void check_level(const char* flag, int level) {
   if (level < 0 || level > kMaxRequestedLevel)
@@ -204,8 +180,11 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   balance(tree, geometry);
   if (tree.size() > options.max_elements) throw_mesh_too_large(options.max_elements);
   clock.lap("balance");
+  check_invariant([&] { return std::is_sorted(tree.keys.begin(), tree.keys.end()) && is_balanced(tree); }, "balance",
+                  "leaves sorted and 2:1 balanced");
   ConformingMesh conforming = conform(tree, options.transitions);
   clock.lap("conform");
+  check_invariant([&] { return check_mesh(conforming.mesh).valid(); }, "conform", "a valid conforming mesh");
   if (options.fit_boundary) {
     enter("fit boundary");
     FittedMesh fitted = fit_boundary(conforming, tree, geometry, BoundaryFitOptions{});
@@ -222,7 +201,7 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   }
   if (options.before_check) options.before_check(result.mesh);
   if (options.check) {
-    result.stats.check = options.fit_boundary ? check_fitted_mesh(result.mesh, domain) : check_mesh(result.mesh);
+    result.stats.check = options.fit_boundary ? check_fitted_mesh(result.mesh, domain.geometry()) : check_mesh(result.mesh);
     clock.lap("check");
     if (!result.stats.check.valid()) throw InvalidMeshError(result.stats.check);
   }

@@ -5,22 +5,6 @@
 
 namespace mixquad {
 
-namespace {
-std::uint64_t spread_bits(std::uint32_t v) {
-  std::uint64_t x = v;
-  x = (x | (x << 16)) & 0x0000FFFF0000FFFFull;
-  x = (x | (x << 8)) & 0x00FF00FF00FF00FFull;
-  x = (x | (x << 4)) & 0x0F0F0F0F0F0F0F0Full;
-  x = (x | (x << 2)) & 0x3333333333333333ull;
-  x = (x | (x << 1)) & 0x5555555555555555ull;
-  return x;
-}
-}  // namespace
-
-std::uint64_t morton_key(std::uint32_t x, std::uint32_t y) {
-  return spread_bits(x) | (spread_bits(y) << 1);
-}
-
 double Lattice::unit() const { return std::ldexp(root_size, -kMaxDepth); }
 
 double Lattice::largest_coordinate() const {

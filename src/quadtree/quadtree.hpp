@@ -9,17 +9,12 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/box.hpp"
+#include "core/lattice.hpp"
 #include "mixquad/input.hpp"
 
 namespace mixquad {
 
-// Depth of the lattice below the root squares.
-constexpr int kMaxDepth = 23;
-// Deepest level a leaf can have: one above the lattice's, so that the midpoints of its sides
-// and its centre (transition patterns use them) are lattice points too.
-constexpr int kMaxLeafLevel = kMaxDepth - 1;
-// At most this many root squares along an axis (keeps lattice coordinates below 2^31).
-constexpr int kMaxRootsPerAxis = 256;
 
 enum class Location : std::uint8_t { Outside = 0, Inside = 1, Crossing = 2 };
 
@@ -41,12 +36,7 @@ struct Quadrant {
   }
 };
 
-// Interleaves the bits of x (even positions) and y (odd positions).
-std::uint64_t morton_key(std::uint32_t x, std::uint32_t y);
 
-struct Box {
-  double xmin, ymin, xmax, ymax;
-};
 
 // Maps lattice coordinates to the plane.
 struct Lattice {

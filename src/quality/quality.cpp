@@ -1,5 +1,7 @@
 #include "mixquad/quality.hpp"
 
+#include "core/measures.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -23,7 +25,6 @@ double dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y; }
 struct Corners {
   double min_angle = std::numeric_limits<double>::infinity();  // radians
   double max_angle = 0.0;
-  double min_sine = std::numeric_limits<double>::infinity();  // signed
 };
 
 // At each corner of a counter-clockwise cell the interior angle turns counter-clockwise from
@@ -41,9 +42,6 @@ Corners corners(const Mesh& mesh, std::size_t cell) {
     const double angle = turn < 0.0 ? turn + 2.0 * kPi : turn;
     c.min_angle = std::min(c.min_angle, angle);
     c.max_angle = std::max(c.max_angle, angle);
-    // A zero-length edge has no direction: its corners count as degenerate (sine 0).
-    const double lengths = std::hypot(to_next.x, to_next.y) * std::hypot(to_prev.x, to_prev.y);
-    c.min_sine = std::min(c.min_sine, lengths > 0.0 ? cross(to_next, to_prev) / lengths : 0.0);
   }
   return c;
 }
@@ -71,9 +69,7 @@ double cell_max_angle_deg(const Mesh& mesh, std::size_t cell) {
 }
 
 double cell_scaled_jacobian(const Mesh& mesh, std::size_t cell) {
-  const double sine = corners(mesh, cell).min_sine;
-  // Verdict: the best triangle corner is 60 degrees, so its sines are scaled by 1/sin(60).
-  return mesh.cell_type(cell) == CellType::Triangle ? sine * 2.0 / std::sqrt(3.0) : sine;
+  return scaled_jacobian(mesh.xy.data(), mesh.cell_begin(cell), mesh.cell_size(cell));
 }
 
 QualityReport quality_report(const Mesh& mesh) {

@@ -3,25 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/measures.hpp"
 
 namespace mixquad {
 
 double cell_quality(const Mesh& mesh, std::size_t cell) {
-  // cell_scaled_jacobian without the angles: the smallest corner sine, normalised so that an
-  // equilateral triangle scores 1.
-  const std::size_t k = mesh.cell_size(cell);
-  const std::uint32_t* n = mesh.cell_begin(cell);
-  double worst = 1.0;
-  for (std::size_t i = 0; i < k; ++i) {
-    const double* o = &mesh.xy[2 * n[i]];
-    const double* a = &mesh.xy[2 * n[(i + 1) % k]];
-    const double* b = &mesh.xy[2 * n[(i + k - 1) % k]];
-    const double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
-    const double len2 = (ux * ux + uy * uy) * (vx * vx + vy * vy);
-    worst = std::min(worst, len2 > 0 ? (ux * vy - uy * vx) / std::sqrt(len2) : -1.0);
-  }
-  constexpr double kEquilateral = 1.1547005383792515;  // 2 / sqrt(3)
-  return k == 3 ? std::min(1.0, worst * kEquilateral) : worst;
+  return scaled_jacobian(mesh.xy.data(), mesh.cell_begin(cell), mesh.cell_size(cell));
 }
 
 namespace {

@@ -8,17 +8,12 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/node_motion.hpp"
 #include "geometry/geometry.hpp"
 #include "mixquad/mesh.hpp"
 
 namespace mixquad {
 
-struct NodeMotion {
-  enum class Kind : std::uint8_t { Fixed, Free, Sliding };
-  Kind kind = Kind::Fixed;
-  // For Sliding: the node stays on the straight piece between boundary points a and b.
-  std::uint32_t a = 0, b = 0;
-};
 
 struct SmoothStats {
   std::size_t moves = 0;

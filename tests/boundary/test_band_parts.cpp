@@ -5,6 +5,7 @@
 #include <random>
 
 #include "boundary/recombine.hpp"
+#include "core/measures.hpp"
 #include "geometry/constrained_triangulation.hpp"
 #include "mixquad/mesh_check.hpp"
 #include "smooth/smooth.hpp"
@@ -51,7 +52,7 @@ TEST(Recombine, TwoRightTrianglesBecomeASquare) {
   recombine_triangles(xy, {{0, 1, 2}, {0, 2, 3}}, 0.4, out);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out.offset[1], 4u);
-  EXPECT_NEAR(worst_corner_jacobian(xy, out.node.data(), 4), 1.0, 1e-12);
+  EXPECT_NEAR(worst_corner_sine(xy.data(), out.node.data(), 4), 1.0, 1e-12);
 }
 
 TEST(Recombine, RefusesANonConvexQuad) {

@@ -26,7 +26,11 @@ def similarity(loops, rng, scale_exp=(-9, 9), max_offset_exp=9, angle=None):
     s = 10 ** rng.uniform(*scale_exp) / size
     kind = rng.choice(["none", "small", "size", "large"])
     reach = {"none": 0.0, "small": 1e-3 * s * size, "size": s * size, "large": 10 ** max_offset_exp}[kind]
-    reach = min(reach, 1e9)
+    # At most 1e9, and at most 1e9 times the shape's size (a unit square at 1e9, the issue's
+    # extreme: still 4.5e6 ulps wide). Farther, a shape is a few thousand ulps wide and its
+    # features tens of ulps: the lattice stops above them (Lattice::finest_resolvable_level)
+    # and rounding its boundary moves more area than any checker allows.
+    reach = min(reach, 1e9, 1e9 * s * size)
     ox, oy = rng.uniform(-reach, reach), rng.uniform(-reach, reach)
     c, si = math.cos(th), math.sin(th)
     out = [[(((x - cx) * c - (y - cy) * si) * s + ox, ((x - cx) * si + (y - cy) * c) * s + oy) for x, y in loop]

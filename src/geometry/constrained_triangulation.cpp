@@ -154,6 +154,20 @@ bool crowds_a_vertex(const Cdt& cdt, const K::Point_2& c, Cdt::Face_handle at, d
   return false;
 }
 
+// Whether a constraint edge of face g or its neighbours passes within `clearance` of c.
+bool near_constraint(const Cdt& cdt, Cdt::Face_handle g, const K::Point_2& c, double clearance) {
+  std::vector<Cdt::Face_handle> around{g};
+  for (int i = 0; i < 3; ++i)
+    if (!cdt.is_infinite(g->neighbor(i))) around.push_back(g->neighbor(i));
+  for (const Cdt::Face_handle h : around)
+    for (int i = 0; i < 3; ++i) {
+      if (!h->is_constrained(i)) continue;
+      const K::Segment_2 s(h->vertex(Cdt::cw(i))->point(), h->vertex(Cdt::ccw(i))->point());
+      if (CGAL::to_double(CGAL::squared_distance(s, c)) < clearance * clearance) return true;
+    }
+  return false;
+}
+
 // The input segment (two input points) a point put on the constraint edge a-b lies on.
 std::array<std::uint32_t, 2> constraint_of(Cdt::Vertex_handle a, Cdt::Vertex_handle b) {
   return a->info().on[0] != kNone   ? a->info().on
@@ -265,23 +279,9 @@ class GapOpener {
     Cdt::Locate_type type;
     int li;
     const Cdt::Face_handle at = cdt_.locate(c, type, li, f);
-    if (type != Cdt::FACE || cdt_.is_infinite(at) || at->info().id != f->info().id || near_constraint(at, c, 0.25 * d)) return false;
+    if (type != Cdt::FACE || cdt_.is_infinite(at) || at->info().id != f->info().id || near_constraint(cdt_, at, c, 0.25 * d)) return false;
     out = Placement{c, Cdt::Vertex_handle(), Cdt::Vertex_handle()};
     return true;
-  }
-
-  // Whether a constraint edge of face g or its neighbours passes within `clearance` of c.
-  bool near_constraint(Cdt::Face_handle g, const K::Point_2& c, double clearance) const {
-    std::vector<Cdt::Face_handle> around{g};
-    for (int i = 0; i < 3; ++i)
-      if (!cdt_.is_infinite(g->neighbor(i))) around.push_back(g->neighbor(i));
-    for (const Cdt::Face_handle h : around)
-      for (int i = 0; i < 3; ++i) {
-        if (!h->is_constrained(i)) continue;
-        const K::Segment_2 s(h->vertex(Cdt::cw(i))->point(), h->vertex(Cdt::ccw(i))->point());
-        if (CGAL::to_double(CGAL::squared_distance(s, c)) < clearance * clearance) return true;
-      }
-    return false;
   }
 
   void insert(const Placement& p) {
@@ -306,6 +306,9 @@ class GapOpener {
 
 // Height of the apex of an isosceles triangle with a 30-degree apex angle over a unit base.
 constexpr double kOffCentreHeight = 1.8660254037844386;
+// A Steiner point inside the diametral circle of an edge too short to split goes in only this
+// far (times the edge's length) from it.
+constexpr double kMinHeightOverEdge = 0.25;
 // Refinement stops after this many passes over the triangulation.
 constexpr int kMaxPasses = 48;
 
@@ -407,7 +410,14 @@ class Refiner {
         const K::Point_2& a = g->vertex(Cdt::cw(i))->point();
         const K::Point_2& b = g->vertex(Cdt::ccw(i))->point();
         if (CGAL::angle(a, c, b) != CGAL::OBTUSE) continue;
-        return splittable(Cdt::Edge(g, i)) && split(Cdt::Edge(g, i));
+        if (splittable(Cdt::Edge(g, i)) && split(Cdt::Edge(g, i))) return true;
+        // Too short (or frozen) to split, as the pieces of a tightly curved boundary under a
+        // coarse cell are: c goes in all the same, where the triangle it makes on that edge is
+        // obtuse, not the sliver that a far apex makes - unless c stands so near the edge that
+        // this triangle would be flat.
+        if (CGAL::to_double(CGAL::squared_distance(K::Segment_2(a, b), c)) <
+            kMinHeightOverEdge * kMinHeightOverEdge * CGAL::to_double(CGAL::squared_distance(a, b)))
+          return false;
       }
     Cdt::Locate_type type;
     int li;
@@ -415,19 +425,22 @@ class Refiner {
     // Only inside the face's own region: the segment from f to c must not cross a constraint,
     // which the region label tells (labels are from this pass; new faces have none).
     if (type != Cdt::FACE || cdt_.is_infinite(at) || at->info().id != f->info().id) return false;
-    if (breaks_gap(c, at) || crowds_a_vertex(cdt_, c, at, request_.min_edge_length)) return false;
+    if (breaks_gap(c, at) || crowds_a_vertex(cdt_, c, at, request_.min_edge_length) ||
+        near_constraint(cdt_, at, c, 0.25 * request_.min_edge_length))
+      return false;
     cdt_.insert(c, at)->info().interior = true;
     return true;
   }
 
   // Whether inserting c would replace a triangle on an edge too short to refine (a gap the
-  // GapOpener bridged with a trapezoid): its new apex would be c, a sliver.
+  // GapOpener bridged with a trapezoid: an edge across the gap, not along a wall, whose short
+  // pieces refinement may well lean new points on): its new apex would be c, a sliver.
   bool breaks_gap(const K::Point_2& c, Cdt::Face_handle at) const {
     conflicts_.clear();
     cdt_.get_conflicts(c, std::back_inserter(conflicts_), at);
     for (const Cdt::Face_handle g : conflicts_)
       for (int i = 0; i < 3; ++i)
-        if (edge_length(Cdt::Edge(g, i)) < request_.min_edge_length) return true;
+        if (!g->is_constrained(i) && edge_length(Cdt::Edge(g, i)) < request_.min_edge_length) return true;
     return false;
   }
 

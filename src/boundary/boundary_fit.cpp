@@ -93,8 +93,21 @@ std::vector<NodeInfo> classify_nodes(const ConformingMesh& cm, const Quadtree& t
   return info;
 }
 
+// Whether node n, lying on the boundary, stands nearer than `snap` to an end of its segment
+// without being it: a core cell with that node would leave the band a corner, the node a hair
+// from it and a sliver between (a lattice line 6e-6 from a corner at y = 85.9).
+bool crowds_a_vertex(const Geometry& g, const Mesh& m, std::uint32_t n, const NodeInfo& info, double snap) {
+  const Boundary& b = g.boundary();
+  const Point2 p = node_point(m, n);
+  for (const std::uint32_t v : {info.nearest.segment, b.next[info.nearest.segment]}) {
+    const double d = distance(p, b.points[v]);
+    if (d > 0 && d < snap) return true;
+  }
+  return false;
+}
+
 bool is_core_cell(const Mesh& m, std::size_t c, const Quadtree& tree, const Geometry& g,
-                  const std::vector<NodeInfo>& nodes, double margin) {
+                  const std::vector<NodeInfo>& nodes, double margin, double snap) {
   const std::uint32_t leaf = m.cell_leaf[c];
   const double keep = margin * leaf_side(tree, leaf);
   const std::uint32_t* n = m.cell_begin(c);
@@ -103,6 +116,8 @@ bool is_core_cell(const Mesh& m, std::size_t c, const Quadtree& tree, const Geom
   for (int k = 0; k < size; ++k) {
     const NodeInfo& i = nodes[n[k]];
     if (i.status == NodeStatus::Outside) return false;
+    if (i.status == NodeStatus::OnBoundary && crowds_a_vertex(g, m, n[k], i, snap * leaf_side(tree, leaf)))
+      return false;
     if (i.status == NodeStatus::Inside) {
       if (i.distance < keep) return false;
       any_inside = true;
@@ -576,7 +591,7 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
   const Mesh& m = conforming.mesh;
   std::vector<NodeInfo> nodes = classify_nodes(conforming, tree, geometry);
   std::vector<char> core(m.num_cells());
-  for (std::size_t c = 0; c < m.num_cells(); ++c) core[c] = is_core_cell(m, c, tree, geometry, nodes, options.core_margin);
+  for (std::size_t c = 0; c < m.num_cells(); ++c) core[c] = is_core_cell(m, c, tree, geometry, nodes, options.core_margin, options.snap_fraction);
 
   BandBuilder builder(m, tree, geometry, nodes, core, options);
   const BandGraph band = builder.build();

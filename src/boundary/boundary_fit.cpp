@@ -48,9 +48,8 @@ constexpr double kWallClearanceUlps = 8;
 
 // The side of the smallest leaf around p (p lies on the closure of at least one leaf).
 double local_cell_size(const Quadtree& tree, const Point2& p) {
-  const double u = tree.lattice.unit();
-  const auto lx = static_cast<std::int64_t>(std::floor((p.x - tree.lattice.origin_x) / u));
-  const auto ly = static_cast<std::int64_t>(std::floor((p.y - tree.lattice.origin_y) / u));
+  std::int64_t lx, ly;
+  tree.lattice_cell_of(p, lx, ly);
   double h = kFar;
   for (int k = 0; k < 4; ++k) {
     const std::int64_t leaf = tree.find_leaf(lx - (k & 1), ly - (k >> 1));
@@ -493,10 +492,7 @@ class BandBuilder {
 
 // The core cell containing p, or kNone.
 std::uint32_t core_cell_at(const Mesh& m, const Quadtree& tree, const std::vector<char>& core, const Point2& p) {
-  const double u = tree.lattice.unit();
-  const auto lx = static_cast<std::int64_t>(std::floor((p.x - tree.lattice.origin_x) / u));
-  const auto ly = static_cast<std::int64_t>(std::floor((p.y - tree.lattice.origin_y) / u));
-  const std::int64_t leaf = tree.find_leaf(lx, ly);
+  const std::int64_t leaf = tree.leaf_at(p);
   if (leaf < 0) return kNone;
   auto first = std::lower_bound(m.cell_leaf.begin(), m.cell_leaf.end(), static_cast<std::uint32_t>(leaf));
   for (auto it = first; it != m.cell_leaf.end() && *it == leaf; ++it) {

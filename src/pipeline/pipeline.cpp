@@ -123,9 +123,7 @@ std::uint32_t element_leaf(const Quadtree& tree, const Mesh& mesh, std::size_t c
     x += mesh.xy[2 * mesh.cell_begin(c)[k]] / n;
     y += mesh.xy[2 * mesh.cell_begin(c)[k] + 1] / n;
   }
-  const double unit = tree.lattice.unit();
-  const std::int64_t leaf = tree.find_leaf(static_cast<std::int64_t>(std::floor((x - tree.lattice.origin_x) / unit)),
-                                           static_cast<std::int64_t>(std::floor((y - tree.lattice.origin_y) / unit)));
+  const std::int64_t leaf = tree.leaf_at(Point2{x, y});
   if (leaf < 0) throw std::logic_error("a mesh element lies in no quadtree leaf");
   return static_cast<std::uint32_t>(leaf);
 }

@@ -6,6 +6,7 @@
 // corners are the same node iff their lattice coordinates are equal.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -81,6 +82,20 @@ struct Quadtree {
   // Index of the leaf containing lattice point (px, py), or -1 when no leaf does (outside the
   // root grid or in a removed quadrant).
   std::int64_t find_leaf(std::int64_t px, std::int64_t py) const;
+  // The lattice unit cell p lies in (its lower-left lattice point; p on a lattice line belongs
+  // to the cell above or to the right), as signed coordinates: points outside the grid give
+  // coordinates find_leaf rejects.
+  void lattice_cell_of(const Point2& p, std::int64_t& lx, std::int64_t& ly) const {
+    const double u = lattice.unit();
+    lx = static_cast<std::int64_t>(std::floor((p.x - lattice.origin_x) / u));
+    ly = static_cast<std::int64_t>(std::floor((p.y - lattice.origin_y) / u));
+  }
+  // Index of the leaf holding point p (see lattice_cell_of), or -1.
+  std::int64_t leaf_at(const Point2& p) const {
+    std::int64_t lx, ly;
+    lattice_cell_of(p, lx, ly);
+    return find_leaf(lx, ly);
+  }
   int max_level() const;
   void reserve(std::size_t n) {
     leaves.reserve(n);

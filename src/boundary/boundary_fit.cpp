@@ -501,9 +501,8 @@ std::uint32_t core_cell_at(const Mesh& m, const Quadtree& tree, const std::vecto
     const std::size_t k = m.cell_size(c);
     bool inside = true;
     for (std::size_t i = 0; i < k && inside; ++i) {
-      const double* a = &m.xy[2 * n[i]];
-      const double* b = &m.xy[2 * n[(i + 1) % k]];
-      inside = (b[0] - a[0]) * (p.y - a[1]) - (b[1] - a[1]) * (p.x - a[0]) >= 0;
+      // Exactly: which cell a probe point falls in decides whether a band region is core.
+      inside = exact_orientation(node_point(m, n[i]), node_point(m, n[(i + 1) % k]), p) >= 0;
     }
     if (inside) return core[c] ? static_cast<std::uint32_t>(c) : kNone;
   }

@@ -11,6 +11,9 @@ namespace mixquad::cli {
 
 namespace {
 
+// The library's defaults: --help shows them, and no default is stated twice.
+const Options kDefaults{};
+
 po::options_description describe_options() {
   po::options_description d("Options");
   d.add_options()
@@ -38,7 +41,7 @@ po::options_description describe_options() {
        "transition patterns: 'quad' (quad-rich, through the quadrant centre) or 'reference' (MixedQuadTree's)")
       ("kernel", po::value<std::string>()->value_name("K")->default_value("epick"),
        "geometry kernel: epick (exact predicates), epeck (exact constructions), fast (plain doubles)")
-      ("feature-angle", po::value<double>()->value_name("DEG")->default_value(5.0),
+      ("feature-angle", po::value<double>()->value_name("DEG")->default_value(kDefaults.features.max_deg - 180.0),
        "a vertex is a sharp feature when its angle differs from 180 degrees by more than DEG")
       ("no-smooth", po::bool_switch(), "skip the constrained smoothing of the boundary band")
       ("staircase", po::bool_switch(), "skip boundary fitting: keep the quadtree's staircase boundary (for inspection)")
@@ -64,7 +67,7 @@ po::options_description describe_options() {
        "quadrants the segments of FILE (.poly, open polylines allowed) meet get LEVEL; repeatable")
       ("size-at", po::value<std::vector<std::string>>()->composing()->value_name("X,Y,H"),
        "size field: quadrants near (X,Y) at most H wide, growing with the distance (see --grading); repeatable")
-      ("grading", po::value<double>()->value_name("G")->default_value(0.5),
+      ("grading", po::value<double>()->value_name("G")->default_value(kDefaults.grading),
        "how fast the --size-at sizes grow: H + G * distance")
       ("max-size", po::value<double>()->value_name("H"), "no quadrant wider than H")
       ("octant,c", po::value<std::string>()->value_name("FILE"),

@@ -213,6 +213,40 @@ class BandBuilder {
     return best;
   }
 
+  // A kept vertex hovering over another wall, nearer than an eighth of its cell (a hole's
+  // corner 1e-9 above the outer edge), gets its foot on that wall as a band point: the gap
+  // between them is then an edge of its own, which the triangulation opens with a trapezoid,
+  // where a triangle from the vertex to two far points of the wall would be flat.
+  void add_vertex_feet(BandGraph& graph, std::vector<ChainPoint>& chain_points) {
+    for (std::uint32_t v = 0; v < b_.points.size(); ++v) {
+      if (!kept_[v]) continue;
+      const Point2& p = b_.points[v];
+      const double reach = local_cell_size(tree_, p) / 8;
+      near_.clear();
+      g_.segments_near_box(Box{p.x - reach, p.y - reach, p.x + reach, p.y + reach}, near_);
+      const std::vector<std::uint32_t> candidates = near_;
+      for (const std::uint32_t s : candidates) {
+        if (s == v || b_.next[s] == v) continue;
+        const std::uint32_t c = chord_[s];
+        if (c == chord_[v] || chord_end_[c] == v) continue;
+        const Point2 &a = b_.points[c], &e = b_.points[chord_end_[c]];
+        const double dx = e.x - a.x, dy = e.y - a.y;
+        const double t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy);
+        if (!(t > 0 && t < 1)) continue;
+        const Point2 foot = point_along(a, e, t);
+        // Across a gap only: not beside a vertex of that wall (the next bend of the same curve).
+        if (distance(p, foot) >= reach || distance(foot, a) <= reach || distance(foot, e) <= reach ||
+            !clear_of_other_walls(foot, c))
+          continue;
+        graph.points.push_back(TriangulationPoint{foot, c, chord_end_[c], t});
+        graph.mesh_node.push_back(kNone);
+        graph.motion.push_back(NodeMotion{NodeMotion::Kind::Fixed, 0, 0});
+        chain_points.push_back(ChainPoint{c, t, foot, 0.0, static_cast<std::uint32_t>(graph.points.size() - 1)});
+        ++graph.projected;
+      }
+    }
+  }
+
   // The chord a constraint of the band lies on, from its two ends (graph points): a sliding
   // end knows it, two kept vertices are its ends; kNone for a constraint off the boundary.
   std::uint32_t chord_of(const BandGraph& graph, const std::array<std::uint32_t, 2>& ends) const {
@@ -257,6 +291,7 @@ class BandBuilder {
         graph.motion[id] = NodeMotion{NodeMotion::Kind::Sliding, c, chord_end_[c]};
       }
     }
+    add_vertex_feet(graph, chain_points);
     for (const auto& e : core_edges) {
       graph.constraints.push_back({point_of_node[e[0]], point_of_node[e[1]]});
       graph.core_edges.push_back({point_of_node[e[0]], point_of_node[e[1]]});

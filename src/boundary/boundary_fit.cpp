@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "boundary/recombine.hpp"
+#include "core/measures.hpp"
 #include "geometry/constrained_triangulation.hpp"
 #include "mesh/mesh_edges.hpp"
 
@@ -32,12 +33,6 @@ double leaf_side(const Quadtree& tree, std::uint32_t leaf) {
 Point2 node_point(const Mesh& m, std::uint32_t n) { return Point2{m.xy[2 * n], m.xy[2 * n + 1]}; }
 
 double distance(const Point2& a, const Point2& b) { return std::hypot(b.x - a.x, b.y - a.y); }
-
-double distance_to_segment(const Point2& p, const Point2& a, const Point2& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-  const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-  return distance(p, Point2{a.x + t * dx, a.y + t * dy});
-}
 
 constexpr double kHalf = 0.5;
 

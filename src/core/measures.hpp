@@ -18,6 +18,13 @@ inline double corner_angle_deg(const Point2& o, const Point2& a, const Point2& b
   return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * (180.0 / 3.14159265358979323846);
 }
 
+// The distance from p to the segment a-b (to a where the segment has no length).
+inline double distance_to_segment(const Point2& p, const Point2& a, const Point2& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+}
+
 // The signed sine of the corner at o of a counter-clockwise cell: positive for a convex corner,
 // negative for a reflex one; 0 (degenerate) where an edge has no length.
 inline double corner_sine(const double* o, const double* next, const double* prev) {

@@ -1,5 +1,7 @@
 #include "geometry/geometry.hpp"
 
+#include "core/measures.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -43,10 +45,7 @@ std::uint32_t Geometry::measure_min_separation() {
     segments_near_box(Box{p.x - reach, p.y - reach, p.x + reach, p.y + reach}, near);
     for (const std::uint32_t s : near) {
       if (s == v || b.next[s] == v) continue;
-      const Point2 &a = b.points[s], &c = b.points[b.next[s]];
-      const double dx = c.x - a.x, dy = c.y - a.y, len2 = dx * dx + dy * dy;
-      const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0);
-      const double d = std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+      const double d = distance_to_segment(p, b.points[s], b.points[b.next[s]]);
       if (d < reach && d < b.min_separation) {
         b.min_separation = d;
         nearest = v;

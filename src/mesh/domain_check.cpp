@@ -6,6 +6,7 @@
 #include <numeric>
 #include <utility>
 
+#include "core/measures.hpp"
 #include "geometry/geometry.hpp"
 #include "mesh/mesh_edges.hpp"
 #include "mixquad/mesh_check.hpp"
@@ -45,12 +46,8 @@ bool near_polyline(const Geometry& g, const Point2& p, double tolerance, std::ve
   near.clear();
   g.segments_near_box(Box{p.x - tolerance, p.y - tolerance, p.x + tolerance, p.y + tolerance}, near);
   const Boundary& b = g.boundary();
-  for (const std::uint32_t s : near) {
-    const Point2 &a = b.points[s], &c = b.points[b.next[s]];
-    const double dx = c.x - a.x, dy = c.y - a.y;
-    const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
-    if (std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy)) <= tolerance) return true;
-  }
+  for (const std::uint32_t s : near)
+    if (distance_to_segment(p, b.points[s], b.points[b.next[s]]) <= tolerance) return true;
   return false;
 }
 

@@ -5,14 +5,16 @@ exits 1) and by the independent ../shared/tools/meshcheck.py (validity and the q
 every angle at least min(15, half the smallest input angle), every quad's scaled Jacobian at
 least 0.3).
 
-usage: run_stress.py BINARY [--cases N] [--seed S] [--jobs J] [--families a,b] [--keep DIR]
-                     [--timeout SEC] [--no-meshcheck]
+usage: run_stress.py BINARY [--cases N] [--first K] [--seed S] [--jobs J] [--families a,b] [--keep DIR]
+                     [--timeout SEC] [--no-meshcheck] [--log FILE]
 
 Prints one line per failing case (with the command that repeats it), a table per family
 (cases, inputs the reader rejected, failures, slowest case) and exits 0 only when no case
 failed (with --validity-only, quality floors missed are listed as "floor" lines and counted, but
 do not fail). Inputs that mixquad rejects (exit 2: loops that touch after rounding, say) are
 counted, not failed. --keep DIR copies each failing input there, for data/robustness/.
+--log FILE appends one JSON line per case (family, case, options, status, seconds, message), so
+that long runs made in pieces (several seeds) can be summed up by summarize_stress.py.
 """
 import argparse
 import concurrent.futures as cf
@@ -105,6 +107,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("binary")
     ap.add_argument("--cases", type=int, default=200)
+    ap.add_argument("--first", type=int, default=0, help="number of the first case (to go on with a long run)")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--families", default=",".join(families.FAMILIES))
@@ -112,6 +115,7 @@ def main():
     ap.add_argument("--timeout", type=float, default=120)
     ap.add_argument("--case", type=int, help="run only this case number (to repeat a failure)")
     ap.add_argument("--no-meshcheck", action="store_true", help="judge by mixquad's own checker only")
+    ap.add_argument("--log", help="append one JSON line per case to this file")
     ap.add_argument("--validity-only", action="store_true",
                     help="report quality floors missed, but fail only on invalid meshes, errors and time-outs")
     args = ap.parse_args()
@@ -131,8 +135,12 @@ def main():
 
     table = {n: {"cases": 0, "rejected": 0, "fail": 0, "floor": 0, "slowest": (0.0, "")} for n in names}
     failures = 0
+    log = open(args.log, "a") if args.log else None
     with cf.ThreadPoolExecutor(args.jobs) as pool:
-        for r in pool.map(one, [args.case] if args.case is not None else range(args.cases)):
+        for r in pool.map(one, [args.case] if args.case is not None else range(args.first, args.first + args.cases)):
+            if log:
+                log.write(json.dumps({"seed": args.seed, **r}) + "\n")
+                log.flush()
             row = table[r["family"]]
             row["cases"] += 1
             if r["status"] == "rejected":

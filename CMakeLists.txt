@@ -78,6 +78,9 @@ add_library(mixquad
   src/boundary/recombine.cpp
   src/smooth/smooth.cpp
   src/geometry/constrained_triangulation.cpp
+  src/geometry/constrained_triangulation_fast.cpp
+  src/geometry/constrained_triangulation_epick.cpp
+  src/geometry/constrained_triangulation_epeck.cpp
   src/mesh/mesh_check.cpp
   src/mesh/mesh_edges.cpp
   src/mesh/domain_check.cpp

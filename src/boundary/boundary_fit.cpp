@@ -634,7 +634,14 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
   // 100k circle 8.7 %); half is reached where it cannot win (needles far narrower than their
   // cells, found by fuzzing), and bounds the work there.
   refinement.max_points = band.points.size() / 2 + 100;
-  const TriangulationResult tri = constrained_triangulation(band.points, band.constraints, &refinement);
+  TriangulationTally tally;
+  TriangulationTally* counting = geometry.counts_decisions() ? &tally : nullptr;
+  const TriangulationResult tri =
+      constrained_triangulation(band.points, band.constraints, &refinement, geometry.kernel(), counting);
+  if (counting) {
+    geometry.record_decisions("band orientation", tally.orientation.calls, tally.orientation.disagreements);
+    geometry.record_decisions("band in-circle", tally.in_circle.calls, tally.in_circle.disagreements);
+  }
   const std::vector<char> is_band = band_regions(tri, band, m, tree, core, geometry);
   // The fitted mesh: core cells with their nodes renumbered, then the band's triangles.
   FittedMesh fitted;

@@ -1,9 +1,10 @@
-// A constrained Delaunay triangulation of a planar straight-line graph (CGAL's, with exact
-// constructions), behind a CGAL-free interface. The boundary band mesher uses it.
+// A constrained Delaunay triangulation of a planar straight-line graph (CGAL's, on the kernel
+// chosen), behind a CGAL-free interface. The boundary band mesher uses it.
 //
-// Points placed on a segment are constructed exactly on it (a + t (b - a) in exact arithmetic)
-// and rounded only in the result: rounded first, they would sit a hair off their segment and
-// the triangulation would fill the hair with slivers.
+// On Epeck, points placed on a segment are constructed exactly on it (a + t (b - a) in exact
+// arithmetic) and rounded only in the result. On the kernels with double coordinates they are
+// rounded first, a hair off their segment, and are inserted into the constrained edge they
+// belong to all the same (a plain insertion would fill the hair with a flat triangle).
 #pragma once
 
 #include <array>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "mixquad/input.hpp"
+#include "mixquad/options.hpp"
 
 namespace mixquad {
 
@@ -64,10 +66,33 @@ struct TriangulationResult {
   std::uint32_t num_regions = 0;
 };
 
+// The triangulation's decisions (--verify-predicates): how many orientation and in-circle
+// tests it made and, under --kernel fast, how many of them plain doubles decide otherwise than
+// the exact predicates it uses all the same (walks on plain doubles can cycle forever).
+struct TriangulationTally {
+  struct Count {
+    std::size_t calls = 0, disagreements = 0;
+  };
+  Count orientation, in_circle;
+};
+
 // Triangulates the convex hull of the points; constraint edges (point index pairs) appear as
-// edges (split where points lie on them).
+// edges (split where points lie on them). Epeck decides with exact constructions; Epick, and
+// Fast too, with exact predicates on doubles. With a tally, the decisions are counted into it.
 TriangulationResult constrained_triangulation(const std::vector<TriangulationPoint>& points,
                                               const std::vector<std::array<std::uint32_t, 2>>& constraints,
-                                              const RefinementRequest* refinement = nullptr);
+                                              const RefinementRequest* refinement = nullptr,
+                                              Kernel kernel = Kernel::Epeck, TriangulationTally* tally = nullptr);
+
+// The same on one kernel each (constrained_triangulation_<kernel>.cpp).
+TriangulationResult constrained_triangulation_fast(const std::vector<TriangulationPoint>& points,
+                                                   const std::vector<std::array<std::uint32_t, 2>>& constraints,
+                                                   const RefinementRequest* refinement, TriangulationTally* tally);
+TriangulationResult constrained_triangulation_epick(const std::vector<TriangulationPoint>& points,
+                                                    const std::vector<std::array<std::uint32_t, 2>>& constraints,
+                                                    const RefinementRequest* refinement, TriangulationTally* tally);
+TriangulationResult constrained_triangulation_epeck(const std::vector<TriangulationPoint>& points,
+                                                    const std::vector<std::array<std::uint32_t, 2>>& constraints,
+                                                    const RefinementRequest* refinement, TriangulationTally* tally);
 
 }  // namespace mixquad

@@ -65,6 +65,10 @@ class Geometry {
   const Boundary& boundary() const { return boundary_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
   virtual Kernel kernel() const = 0;
+  // With --verify-predicates, stages that decide on a kernel of their own (the band's
+  // triangulation) count their decisions and report them here.
+  virtual bool counts_decisions() const { return false; }
+  virtual void record_decisions(const char* /*query*/, std::size_t /*calls*/, std::size_t /*disagreements*/) const {}
 
   // Boundary segments that meet the open box, found with the AABB tree.
   virtual void segments_in_open_box(const Box& box, std::vector<std::uint32_t>& out) const = 0;

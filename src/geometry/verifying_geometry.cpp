@@ -32,6 +32,12 @@ void VerifyingGeometry::count(const char* query, bool agree) const {
   disagreements += agree ? 0 : 1;
 }
 
+void VerifyingGeometry::record_decisions(const char* query, std::size_t calls, std::size_t disagreements) const {
+  auto& tally = tally_[{stage_, query}];
+  tally.first += calls;
+  tally.second += disagreements;
+}
+
 std::vector<PredicateTally> VerifyingGeometry::tallies() const {
   std::vector<PredicateTally> out;
   for (const auto& [key, value] : tally_) out.push_back({key.first, key.second, value.first, value.second});

@@ -29,6 +29,8 @@ class VerifyingGeometry final : public Geometry {
   std::vector<PredicateTally> tallies() const;
 
   Kernel kernel() const override { return chosen_.kernel(); }
+  bool counts_decisions() const override { return true; }
+  void record_decisions(const char* query, std::size_t calls, std::size_t disagreements) const override;
   void segments_in_open_box(const Box& box, std::vector<std::uint32_t>& out) const override;
   void segments_near_box(const Box& box, std::vector<std::uint32_t>& out) const override;
   void filter_segments_in_open_box(const Box& box, const std::uint32_t* first, const std::uint32_t* last,

@@ -1,0 +1,15 @@
+// The band triangulation on the epeck kernel (exact predicates and constructions).
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
+#include "geometry/cgal_triangulation.hpp"
+
+namespace mixquad {
+
+TriangulationResult constrained_triangulation_epeck(const std::vector<TriangulationPoint>& points,
+                                                 const std::vector<std::array<std::uint32_t, 2>>& constraints,
+                                                 const RefinementRequest* refinement, TriangulationTally* tally) {
+  using Traits = band_triangulation::CountingTraits<CGAL::Epeck>;
+  return band_triangulation::triangulate(Traits(tally), points, constraints, refinement);
+}
+
+}  // namespace mixquad

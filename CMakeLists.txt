@@ -74,6 +74,9 @@ add_library(mixquad
   src/balance/balance.cpp
   src/conform/transition_patterns.cpp
   src/conform/conform.cpp
+  src/boundary/core_cells.cpp
+  src/boundary/chords.cpp
+  src/boundary/band_graph.cpp
   src/boundary/boundary_fit.cpp
   src/boundary/recombine.cpp
   src/smooth/smooth.cpp

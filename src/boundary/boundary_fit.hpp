@@ -48,8 +48,4 @@ struct FittedMesh {
 FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, const Geometry& geometry,
                         const BoundaryFitOptions& options);
 
-// Replaces the band's triangles (cells with kNoLeaf) by quads where pairs recombine well.
-// Returns the number of quads made.
-std::size_t recombine_band(Mesh& mesh, double min_quad_jacobian);
-
 }  // namespace mixquad

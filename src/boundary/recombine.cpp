@@ -79,4 +79,27 @@ void recombine_triangles(const std::vector<double>& xy, const std::vector<std::a
   }
 }
 
+std::size_t recombine_band(Mesh& mesh, double min_quad_jacobian) {
+  Mesh out;
+  out.xy = mesh.xy;
+  std::vector<std::array<std::uint32_t, 3>> band;
+  std::vector<std::uint8_t> band_level;
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    const std::uint32_t* n = mesh.cell_begin(c);
+    if (mesh.cell_leaf[c] == kNoLeaf && mesh.cell_size(c) == 3) {
+      band.push_back({n[0], n[1], n[2]});
+      band_level.push_back(mesh.cell_level[c]);
+    } else {
+      out.add_cell(n, n + mesh.cell_size(c), mesh.cell_level[c], mesh.cell_leaf[c]);
+    }
+  }
+  PolygonList cells;
+  recombine_triangles(mesh.xy, band, min_quad_jacobian, cells);
+  const std::uint8_t level = band_level.empty() ? 0 : *std::max_element(band_level.begin(), band_level.end());
+  for (std::size_t c = 0; c < cells.size(); ++c)
+    out.add_cell(cells.node.begin() + cells.offset[c], cells.node.begin() + cells.offset[c + 1], level, kNoLeaf);
+  mesh = std::move(out);
+  return cells.node.size() - 3 * cells.size();
+}
+
 }  // namespace mixquad

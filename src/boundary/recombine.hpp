@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "mixquad/mesh.hpp"
+
 namespace mixquad {
 
 struct PolygonList {
@@ -19,5 +21,8 @@ struct PolygonList {
 void recombine_triangles(const std::vector<double>& xy, const std::vector<std::array<std::uint32_t, 3>>& triangles,
                          double min_jacobian, PolygonList& out);
 
+// Replaces the band's triangles (cells with kNoLeaf) by quads where pairs recombine well.
+// Returns the number of quads made.
+std::size_t recombine_band(Mesh& mesh, double min_quad_jacobian);
 
 }  // namespace mixquad

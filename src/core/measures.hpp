@@ -18,6 +18,8 @@ inline double corner_angle_deg(const Point2& o, const Point2& a, const Point2& b
   return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * (180.0 / 3.14159265358979323846);
 }
 
+inline double distance(const Point2& a, const Point2& b) { return std::hypot(b.x - a.x, b.y - a.y); }
+
 // The distance from p to the segment a-b (to a where the segment has no length).
 inline double distance_to_segment(const Point2& p, const Point2& a, const Point2& b) {
   const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;

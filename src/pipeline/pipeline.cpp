@@ -10,6 +10,7 @@
 
 #include "balance/balance.hpp"
 #include "boundary/boundary_fit.hpp"
+#include "boundary/recombine.hpp"
 #include "conform/conform.hpp"
 #include "geometry/geometry.hpp"
 #include "geometry/verifying_geometry.hpp"

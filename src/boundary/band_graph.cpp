@@ -1,0 +1,283 @@
+#include "boundary/band_graph.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "core/measures.hpp"
+
+namespace mixquad {
+
+namespace {
+
+constexpr std::uint32_t kNone = kNoPoint;
+
+// What every step of the graph's construction reads.
+struct BandContext {
+  const Mesh& m;
+  const Quadtree& tree;
+  const Geometry& g;
+  const Chords& chords;
+  const Walls& walls;
+};
+
+// A point the band puts on a boundary chord: a core node lying on it, or the projection of a
+// core node.
+struct ChainPoint {
+  std::uint32_t chord;  // the chord's first vertex
+  double t;             // position along the chord, 0..1
+  Point2 p;
+  double snap;          // a projection this close to another chain point is dropped
+  std::uint32_t id;     // the graph point of a core node; kNone for a projection
+  bool operator<(const ChainPoint& o) const { return std::tie(chord, t) < std::tie(o.chord, o.t); }
+};
+
+// The input vertex core node n stands on, or kNone.
+std::uint32_t vertex_at_node(const Boundary& b, const Mesh& m, const NodeInfo& info, std::uint32_t n) {
+  if (info.status != NodeStatus::OnBoundary) return kNone;
+  const Point2 p = node_point(m, n);
+  const std::uint32_t s = info.nearest.segment;
+  for (std::uint32_t v : {s, b.next[s]})
+    if (b.points[v].x == p.x && b.points[v].y == p.y) return v;
+  return kNone;
+}
+
+// The graph point of core node n: the input vertex it stands on, or a point of its own (core
+// nodes on the boundary learn their chord, and so how they slide, once it is known).
+std::uint32_t add_core_node(const BandContext& ctx, const std::vector<NodeInfo>& nodes, BandGraph& graph, std::uint32_t n) {
+  const std::uint32_t v = vertex_at_node(ctx.g.boundary(), ctx.m, nodes[n], n);
+  if (v != kNone) {
+    graph.mesh_node[v] = n;
+    return v;
+  }
+  graph.points.push_back(TriangulationPoint{node_point(ctx.m, n)});
+  graph.mesh_node.push_back(n);
+  graph.motion.push_back(NodeMotion{NodeMotion::Kind::Free, 0, 0});
+  return static_cast<std::uint32_t>(graph.points.size() - 1);
+}
+
+// Per node: the smallest cell side among its core cells.
+std::vector<double> core_node_sizes(const Mesh& m, const Quadtree& tree, const std::vector<char>& core) {
+  std::vector<double> size(m.num_nodes(), std::numeric_limits<double>::infinity());
+  for (std::size_t c = 0; c < m.num_cells(); ++c) {
+    if (!core[c]) continue;
+    const double h = leaf_side(tree, m.cell_leaf[c]);
+    for (std::size_t k = 0; k < m.cell_size(c); ++k) size[m.cell_begin(c)[k]] = std::min(size[m.cell_begin(c)[k]], h);
+  }
+  return size;
+}
+
+const ClosestPoint& nearest_of(const BandContext& ctx, NodeInfo& info, std::uint32_t n) {
+  if (!std::isfinite(info.distance)) {
+    info.nearest = ctx.g.closest_point(node_point(ctx.m, n));
+    info.distance = info.nearest.distance;
+  }
+  return info.nearest;
+}
+
+// The point of c's chord nearest to c's point.
+ChainPoint on_chord(const BandContext& ctx, const ClosestPoint& c, double snap, std::uint32_t id) {
+  const Boundary& b = ctx.g.boundary();
+  const std::uint32_t chord = ctx.chords.chord[c.segment];
+  const Point2& p = b.points[chord];
+  const Point2& q = b.points[ctx.chords.chord_end[chord]];
+  const double dx = q.x - p.x, dy = q.y - p.y;
+  const double t = std::clamp(((c.point.x - p.x) * dx + (c.point.y - p.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+  return ChainPoint{chord, t, point_along(p, q, t), snap, id};
+}
+
+// A kept vertex hovering over another wall, nearer than an eighth of its cell (a hole's
+// corner 1e-9 above the outer edge), gets its foot on that wall as a band point: the gap
+// between them is then an edge of its own, which the triangulation opens with a trapezoid,
+// where a triangle from the vertex to two far points of the wall would be flat.
+void add_vertex_feet(const BandContext& ctx, BandGraph& graph, std::vector<ChainPoint>& chain_points) {
+  const Boundary& b = ctx.g.boundary();
+  const Chords& chords = ctx.chords;
+  for (std::uint32_t v = 0; v < b.points.size(); ++v) {
+    if (!chords.kept[v]) continue;
+    const Point2& p = b.points[v];
+    const double reach = local_cell_size(ctx.tree, p) / 8;
+    const std::vector<std::uint32_t> candidates = ctx.walls.segments_near(p, reach);
+    for (const std::uint32_t s : candidates) {
+      if (s == v || b.next[s] == v) continue;
+      const std::uint32_t c = chords.chord[s];
+      if (c == chords.chord[v] || chords.chord_end[c] == v) continue;
+      const Point2 &a = b.points[c], &e = b.points[chords.chord_end[c]];
+      const double dx = e.x - a.x, dy = e.y - a.y;
+      const double t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy);
+      if (!(t > 0 && t < 1)) continue;
+      const Point2 foot = point_along(a, e, t);
+      // Across a gap only: not beside a vertex of that wall (the next bend of the same curve).
+      if (distance(p, foot) >= reach || distance(foot, a) <= reach || distance(foot, e) <= reach ||
+          !ctx.walls.clear_of_other_walls(foot, c))
+        continue;
+      graph.points.push_back(TriangulationPoint{foot, c, chords.chord_end[c], t});
+      graph.mesh_node.push_back(kNone);
+      graph.motion.push_back(NodeMotion{NodeMotion::Kind::Fixed, 0, 0});
+      chain_points.push_back(ChainPoint{c, t, foot, 0.0, static_cast<std::uint32_t>(graph.points.size() - 1)});
+      ++graph.projected;
+    }
+  }
+}
+
+struct ChainEntry {
+  std::uint32_t id;  // graph point, kNone for a projection not yet added
+  double t;          // along the segment
+  Point2 p;
+};
+
+// The points of one chord's chain: its ends, the core nodes on it, and the projections that
+// are not too close to any of those or to each other.
+std::vector<ChainEntry> chain_of(const BandContext& ctx, std::uint32_t c, const ChainPoint* first, const ChainPoint* last) {
+  const Boundary& b = ctx.g.boundary();
+  std::vector<ChainEntry> chain{{c, 0.0, b.points[c]}};
+  const Point2& end = b.points[ctx.chords.chord_end[c]];
+  // The points lie on a line in t order: the nearest kept point before a projection is the
+  // chain's last, the nearest core point after it the next core point (or the chord's end).
+  std::vector<Point2> next_fixed(static_cast<std::size_t>(last - first));
+  Point2 fixed = end;
+  for (std::ptrdiff_t i = last - first - 1; i >= 0; --i) {
+    next_fixed[i] = fixed;
+    if (first[i].id != kNone) fixed = first[i].p;
+  }
+  for (const ChainPoint* cp = first; cp != last; ++cp) {
+    if (cp->id != kNone) {
+      chain.push_back({cp->id, cp->t, cp->p});
+      continue;
+    }
+    const bool crowded = distance(cp->p, chain.back().p) < cp->snap || distance(cp->p, next_fixed[cp - first]) < cp->snap;
+    if (!crowded && ctx.walls.clear_of_other_walls(cp->p, c)) chain.push_back({kNone, cp->t, cp->p});
+  }
+  chain.push_back({ctx.chords.chord_end[c], 1.0, end});
+  return chain;
+}
+
+// A new point on chord c at parameter t, chained after `last`.
+std::uint32_t add_chain_point(const BandContext& ctx, BandGraph& graph, std::uint32_t c, std::uint32_t last, double t) {
+  const std::uint32_t end = ctx.chords.chord_end[c];
+  graph.points.push_back(TriangulationPoint{point_on_chord(ctx.g.boundary(), ctx.chords, c, t), c, end, t});
+  graph.mesh_node.push_back(kNone);
+  graph.motion.push_back(NodeMotion{NodeMotion::Kind::Sliding, c, end});
+  const auto id = static_cast<std::uint32_t>(graph.points.size() - 1);
+  graph.constraints.push_back({last, id});
+  graph.boundary_pieces.push_back({last, id});
+  ++graph.projected;
+  return id;
+}
+
+// Each chord becomes a chain through its chain points, with extra points wherever a piece is
+// longer than the cells beside it (so band triangles across thin parts stay well shaped) -
+// except along core edges lying on the boundary (`core_pairs`, sorted), which are already edges.
+void add_boundary_chains(const BandContext& ctx, const std::vector<std::array<std::uint32_t, 2>>& core_pairs,
+                         BandGraph& graph, std::vector<ChainPoint> points) {
+  auto joined_by_core_edge = [&](std::uint32_t a, std::uint32_t b) {
+    return std::binary_search(core_pairs.begin(), core_pairs.end(), std::array<std::uint32_t, 2>{std::min(a, b), std::max(a, b)});
+  };
+  std::sort(points.begin(), points.end());
+  std::size_t k = 0;
+  for (std::uint32_t c = 0; c < ctx.g.boundary().points.size(); ++c) {
+    if (!ctx.chords.kept[c]) continue;
+    while (k < points.size() && points[k].chord < c) ++k;
+    std::size_t end = k;
+    while (end < points.size() && points[end].chord == c) ++end;
+    const std::vector<ChainEntry> chain = chain_of(ctx, c, points.data() + k, points.data() + end);
+    k = end;
+    std::uint32_t last = c;
+    for (std::size_t i = 1; i < chain.size(); ++i) {
+      const ChainEntry &p = chain[i - 1], &q = chain[i];
+      if (!(p.id != kNone && q.id != kNone && joined_by_core_edge(p.id, q.id))) {
+        const Point2 mid{0.5 * (p.p.x + q.p.x), 0.5 * (p.p.y + q.p.y)};
+        const double cell = local_cell_size(ctx.tree, mid);
+        // Across a channel thinner than half the cells (no core cell fits in it), pieces as
+        // long as it is wide, down to a quarter cell: the triangles spanning it then have
+        // angles near 45 to 60 degrees and pair into quads, where cell-long pieces on both
+        // walls made slivers.
+        const double width = ctx.walls.channel_width(mid, c, cell);
+        const double spacing = width < 0.5 * cell ? std::max(0.25 * cell, width) : cell;
+        const int pieces = static_cast<int>(std::ceil(distance(p.p, q.p) / spacing));
+        for (int j = 1; j < pieces; ++j) {
+          const double t = p.t + (q.t - p.t) * j / pieces;
+          if (ctx.walls.clear_of_other_walls(point_on_chord(ctx.g.boundary(), ctx.chords, c, t), c))
+            last = add_chain_point(ctx, graph, c, last, t);
+        }
+      }
+      const std::uint32_t id = q.id != kNone ? q.id : add_chain_point(ctx, graph, c, last, q.t);
+      if (q.id != kNone) {
+        graph.constraints.push_back({last, id});
+        if (!joined_by_core_edge(last, id)) graph.boundary_pieces.push_back({last, id});
+      }
+      last = id;
+    }
+  }
+}
+
+}  // namespace
+
+Chords band_chords(const Mesh& m, const Geometry& g, const std::vector<NodeInfo>& nodes, const CoreEdges& core_edges) {
+  const Boundary& b = g.boundary();
+  std::vector<char> kept(b.is_feature.begin(), b.is_feature.end());
+  // A core node on an input vertex is that vertex, and the band keeps the vertex.
+  for (const auto& e : core_edges)
+    for (const std::uint32_t n : e) {
+      const std::uint32_t v = vertex_at_node(b, m, nodes[n], n);
+      if (v != kNone) kept[v] = 1;
+    }
+  return make_chords(b, std::move(kept));
+}
+
+BandGraph build_band_graph(const Mesh& m, const Quadtree& tree, const Geometry& g, const Chords& chords,
+                           const Walls& walls, std::vector<NodeInfo>& nodes, const std::vector<char>& core,
+                           const CoreEdges& core_edges, double snap_fraction) {
+  const BandContext ctx{m, tree, g, chords, walls};
+  const Boundary& b = g.boundary();
+  BandGraph graph;
+  for (const Point2& p : b.points) graph.points.push_back(TriangulationPoint{p});
+  graph.mesh_node.assign(b.points.size(), kNone);
+  graph.motion.assign(b.points.size(), NodeMotion{NodeMotion::Kind::Fixed, 0, 0});
+  std::vector<std::uint32_t> point_of_node(m.num_nodes(), kNone);
+  std::vector<std::uint32_t> core_boundary_nodes;
+  for (const auto& e : core_edges)
+    for (std::uint32_t n : e)
+      if (point_of_node[n] == kNone) {
+        point_of_node[n] = add_core_node(ctx, nodes, graph, n);
+        core_boundary_nodes.push_back(n);
+      }
+  for (std::uint32_t v = 0; v < b.points.size(); ++v) graph.points[v].used = chords.kept[v] != 0;
+
+  const std::vector<double> node_size = core_node_sizes(m, tree, core);
+  std::vector<ChainPoint> chain_points;
+  for (std::uint32_t n : core_boundary_nodes) {
+    const std::uint32_t id = point_of_node[n];
+    if (nodes[n].status == NodeStatus::Inside) {
+      chain_points.push_back(on_chord(ctx, nearest_of(ctx, nodes[n], n), snap_fraction * node_size[n], kNone));
+    } else if (id >= b.points.size()) {
+      chain_points.push_back(on_chord(ctx, nodes[n].nearest, 0.0, id));
+      const std::uint32_t c = chords.chord[nodes[n].nearest.segment];
+      graph.motion[id] = NodeMotion{NodeMotion::Kind::Sliding, c, chords.chord_end[c]};
+    }
+  }
+  add_vertex_feet(ctx, graph, chain_points);
+  std::vector<std::array<std::uint32_t, 2>> core_pairs;  // core boundary edges as sorted point pairs
+  for (const auto& e : core_edges) {
+    const std::uint32_t p = point_of_node[e[0]], q = point_of_node[e[1]];
+    graph.constraints.push_back({p, q});
+    graph.core_edges.push_back({p, q});
+    core_pairs.push_back({std::min(p, q), std::max(p, q)});
+  }
+  std::sort(core_pairs.begin(), core_pairs.end());
+  add_boundary_chains(ctx, core_pairs, graph, std::move(chain_points));
+  return graph;
+}
+
+std::uint32_t chord_of(const BandGraph& graph, const Chords& chords, const std::array<std::uint32_t, 2>& ends) {
+  for (const std::uint32_t id : ends)
+    if (id < graph.motion.size() && graph.motion[id].kind == NodeMotion::Kind::Sliding) return graph.motion[id].a;
+  const std::size_t nb = chords.kept.size();
+  if (ends[0] < nb && ends[1] < nb) {
+    if (chords.kept[ends[0]] && chords.chord_end[ends[0]] == ends[1]) return ends[0];
+    if (chords.kept[ends[1]] && chords.chord_end[ends[1]] == ends[0]) return ends[1];
+  }
+  return kNone;
+}
+
+}  // namespace mixquad

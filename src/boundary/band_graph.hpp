@@ -1,0 +1,51 @@
+// The band's planar straight-line graph: the core's boundary edges, the chords of the input
+// boundary and the points put on them (core nodes lying on them, projections of the core's
+// boundary nodes, feet of vertices hovering over another wall, pieces as long as the cells
+// beside them), ready for the constrained triangulation.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "boundary/chords.hpp"
+#include "boundary/core_cells.hpp"
+#include "core/node_motion.hpp"
+#include "geometry/constrained_triangulation.hpp"
+
+namespace mixquad {
+
+// Points 0..nb-1 are the boundary vertices.
+struct BandGraph {
+  std::vector<TriangulationPoint> points;
+  std::vector<std::uint32_t> mesh_node;  // per point: the conforming mesh node it is, or kNoPoint
+  std::vector<NodeMotion> motion;        // per point
+  std::vector<std::array<std::uint32_t, 2>> constraints;
+  std::vector<std::array<std::uint32_t, 2>> core_edges;  // the constraints that must not be split
+  // The constraints along the input boundary, directed as its loops run (the domain on their
+  // left): they tell on which side of the boundary a triangle lies without constructing
+  // anything.
+  std::vector<std::array<std::uint32_t, 2>> boundary_pieces;
+  std::size_t projected = 0;
+};
+
+// The core's boundary: edges of exactly one core cell, directed as in that cell (the core on
+// their left).
+using CoreEdges = std::vector<std::array<std::uint32_t, 2>>;
+
+// The boundary's chords as the band follows them: through the features, the input vertices
+// core nodes stand on, and what Douglas-Peucker keeps.
+Chords band_chords(const Mesh& m, const Geometry& g, const std::vector<NodeInfo>& nodes, const CoreEdges& core_edges);
+
+// The graph of the band between the core (its cells `core`, its boundary `core_edges`) and
+// the input boundary. A projection nearer than snap_fraction x its cell size to another point
+// on its chord is dropped. Nodes' nearest boundary points are filled in where needed.
+BandGraph build_band_graph(const Mesh& m, const Quadtree& tree, const Geometry& g, const Chords& chords,
+                           const Walls& walls, std::vector<NodeInfo>& nodes, const std::vector<char>& core,
+                           const CoreEdges& core_edges, double snap_fraction);
+
+// The chord a constraint of the band lies on, from its two ends (graph points): a sliding end
+// knows it, two kept vertices are its ends; kNoPoint for a constraint off the boundary.
+std::uint32_t chord_of(const BandGraph& graph, const Chords& chords, const std::array<std::uint32_t, 2>& ends);
+
+}  // namespace mixquad

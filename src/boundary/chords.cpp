@@ -1,0 +1,130 @@
+#include "boundary/chords.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/measures.hpp"
+
+namespace mixquad {
+
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+constexpr double kHalf = 0.5;
+
+// Constructed boundary points keep this many ulps of the largest coordinate, and twice the
+// mesh checker's length tolerance, away from every other wall (Walls::clear_of_other_walls).
+constexpr double kWallClearanceUlps = 8;
+
+double largest_coordinate(const Boundary& b) {
+  return std::max({std::abs(b.xmin), std::abs(b.xmax), std::abs(b.ymin), std::abs(b.ymax)});
+}
+
+std::uint32_t farthest_from(const Boundary& b, std::uint32_t v, std::uint32_t first, std::uint32_t last) {
+  std::uint32_t best = v;
+  for (std::uint32_t w = first; w < last; ++w)
+    if (distance(b.points[w], b.points[v]) > distance(b.points[best], b.points[v])) best = w;
+  return best;
+}
+
+// Douglas-Peucker between kept vertices a and e (walking the loop from a to e).
+void keep_far_vertices(const Boundary& b, Chords& chords, std::uint32_t a, std::uint32_t e, std::uint32_t first,
+                       std::uint32_t last) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> work{{a, e}};
+  while (!work.empty()) {
+    const auto [u, w] = work.back();
+    work.pop_back();
+    const Point2 &p = b.points[u], &q = b.points[w];
+    const double len = distance(p, q);
+    double worst = 0;
+    std::uint32_t far = kNone;
+    for (std::uint32_t v = u + 1 == last ? first : u + 1; v != w; v = v + 1 == last ? first : v + 1) {
+      const Point2& x = b.points[v];
+      const double d = len > 0 ? std::abs((q.x - p.x) * (x.y - p.y) - (q.y - p.y) * (x.x - p.x)) / len : distance(x, p);
+      if (d > worst) {
+        worst = d;
+        far = v;
+      }
+    }
+    if (far == kNone || worst <= chords.tolerance) continue;
+    chords.kept[far] = 1;
+    work.push_back({u, far});
+    work.push_back({far, w});
+  }
+}
+
+}  // namespace
+
+// Marks the vertices each loop keeps, then maps every segment to its chord.
+Chords make_chords(const Boundary& b, std::vector<char> kept) {
+  Chords chords;
+  chords.kept = std::move(kept);
+  const double diag = std::hypot(b.xmax - b.xmin, b.ymax - b.ymin);
+  // A quarter of the checker's length tolerance at most: boundary nodes on a chord stay
+  // within it of the polyline even after rounding.
+  chords.tolerance = std::min(std::max(1e-12 * diag, 4 * std::numeric_limits<double>::epsilon() * largest_coordinate(b)),
+                              0.25 * length_tolerance(b));
+  chords.chord.assign(b.points.size(), 0);
+  chords.chord_end.assign(b.points.size(), 0);
+  std::vector<char>& keep = chords.kept;
+  for (std::size_t l = 0; l < b.num_loops(); ++l) {
+    const std::uint32_t first = b.loop_offset[l], last = b.loop_offset[l + 1];
+    std::vector<std::uint32_t> anchors;
+    for (std::uint32_t v = first; v < last; ++v)
+      if (keep[v]) anchors.push_back(v);
+    if (anchors.size() < 2) anchors = {first, farthest_from(b, first, first, last)};
+    for (std::uint32_t v : anchors) keep[v] = 1;
+    for (std::size_t i = 0; i < anchors.size(); ++i)
+      keep_far_vertices(b, chords, anchors[i], anchors[(i + 1) % anchors.size()], first, last);
+    std::uint32_t anchor = last - 1;
+    while (!keep[anchor]) --anchor;
+    for (std::uint32_t v = first; v < last; ++v) {
+      if (keep[v]) {
+        chords.chord_end[anchor] = v;
+        anchor = v;
+      }
+      chords.chord[v] = anchor;
+    }
+    chords.chord_end[anchor] = first;
+    while (!keep[chords.chord_end[anchor]]) chords.chord_end[anchor] = b.next[chords.chord_end[anchor]];
+  }
+  return chords;
+}
+
+Walls::Walls(const Geometry& g, const Chords& chords)
+    : g_(g),
+      chords_(chords),
+      clearance_(std::max(kWallClearanceUlps * std::numeric_limits<double>::epsilon() * largest_coordinate(g.boundary()),
+                          2 * length_tolerance(g.boundary()))) {}
+
+const std::vector<std::uint32_t>& Walls::segments_near(const Point2& p, double r) const {
+  near_.clear();
+  g_.segments_near_box(Box{p.x - r, p.y - r, p.x + r, p.y + r}, near_);
+  return near_;
+}
+
+bool Walls::clear_of_other_walls(const Point2& p, std::uint32_t c) const {
+  const Boundary& b = g_.boundary();
+  for (const std::uint32_t s : segments_near(p, clearance_))
+    if (chords_.chord[s] != c && distance_to_segment(p, b.points[s], b.points[b.next[s]]) <= clearance_) return false;
+  return true;
+}
+
+double Walls::channel_width(const Point2& p, std::uint32_t c, double reach) const {
+  const Boundary& b = g_.boundary();
+  const Point2 &ca = b.points[c], &cb = b.points[chords_.chord_end[c]];
+  const double cx = cb.x - ca.x, cy = cb.y - ca.y, clen = std::hypot(cx, cy);
+  double best = reach;
+  for (const std::uint32_t s : segments_near(p, reach)) {
+    if (chords_.chord[s] == c) continue;
+    const Point2 &a = b.points[s], &e = b.points[b.next[s]];
+    const double dx = e.x - a.x, dy = e.y - a.y, len2 = dx * dx + dy * dy;
+    if (std::abs(cx * dy - cy * dx) > kHalf * clen * std::sqrt(len2)) continue;  // sin 30 deg
+    const double t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2;
+    if (t > 0 && t < 1) best = std::min(best, distance(p, Point2{a.x + t * dx, a.y + t * dy}));
+  }
+  return best;
+}
+
+}  // namespace mixquad

@@ -17,10 +17,6 @@ constexpr double kHalf = 0.5;
 // mesh checker's length tolerance, away from every other wall (Walls::clear_of_other_walls).
 constexpr double kWallClearanceUlps = 8;
 
-double largest_coordinate(const Boundary& b) {
-  return std::max({std::abs(b.xmin), std::abs(b.xmax), std::abs(b.ymin), std::abs(b.ymax)});
-}
-
 std::uint32_t farthest_from(const Boundary& b, std::uint32_t v, std::uint32_t first, std::uint32_t last) {
   std::uint32_t best = v;
   for (std::uint32_t w = first; w < last; ++w)
@@ -63,7 +59,7 @@ Chords make_chords(const Boundary& b, std::vector<char> kept) {
   const double diag = std::hypot(b.xmax - b.xmin, b.ymax - b.ymin);
   // A quarter of the checker's length tolerance at most: boundary nodes on a chord stay
   // within it of the polyline even after rounding.
-  chords.tolerance = std::min(std::max(1e-12 * diag, 4 * std::numeric_limits<double>::epsilon() * largest_coordinate(b)),
+  chords.tolerance = std::min(std::max(1e-12 * diag, 4 * std::numeric_limits<double>::epsilon() * b.largest_coordinate()),
                               0.25 * length_tolerance(b));
   chords.chord.assign(b.points.size(), 0);
   chords.chord_end.assign(b.points.size(), 0);
@@ -95,7 +91,7 @@ Chords make_chords(const Boundary& b, std::vector<char> kept) {
 Walls::Walls(const Geometry& g, const Chords& chords)
     : g_(g),
       chords_(chords),
-      clearance_(std::max(kWallClearanceUlps * std::numeric_limits<double>::epsilon() * largest_coordinate(g.boundary()),
+      clearance_(std::max(kWallClearanceUlps * std::numeric_limits<double>::epsilon() * g.boundary().largest_coordinate(),
                           2 * length_tolerance(g.boundary()))) {}
 
 const std::vector<std::uint32_t>& Walls::segments_near(const Point2& p, double r) const {

@@ -22,9 +22,7 @@ std::unique_ptr<Geometry> make_geometry(const InputPolylines& input, Kernel kern
   // tolerance, whose distances round too) whatever it did. A slit two ulps wide is meshed.
   const std::uint32_t v = g->measure_min_separation();
   const Boundary& b = g->boundary();
-  const double largest = std::max({std::abs(b.xmin), std::abs(b.xmax), std::abs(b.ymin), std::abs(b.ymax)});
-  if (v != std::numeric_limits<std::uint32_t>::max() &&
-      b.min_separation <= 1.5 * (std::nextafter(largest, std::numeric_limits<double>::infinity()) - largest)) {
+  if (v != std::numeric_limits<std::uint32_t>::max() && b.min_separation <= 1.5 * b.coordinate_ulp()) {
     const std::uint32_t k = b.input_vertex[v];
     throw InputError(input.file, k < input.point_line.size() ? input.point_line[k] : 0,
                      "vertex " + std::to_string(k + input.index_base) +
@@ -56,9 +54,8 @@ std::uint32_t Geometry::measure_min_separation() {
 }
 
 double length_tolerance(const Boundary& b) {
-  const double largest = std::max({std::abs(b.xmin), std::abs(b.xmax), std::abs(b.ymin), std::abs(b.ymax)});
-  const double ulp = std::nextafter(largest, std::numeric_limits<double>::infinity()) - largest;
-  return std::max(std::min(1e-9 * std::hypot(b.xmax - b.xmin, b.ymax - b.ymin), b.min_separation / 100), ulp);
+  return std::max(std::min(1e-9 * std::hypot(b.xmax - b.xmin, b.ymax - b.ymin), b.min_separation / 100),
+                  b.coordinate_ulp());
 }
 
 namespace {

@@ -5,6 +5,7 @@
 // the quadtree stages compiled once and lets a checking wrapper compare two kernels.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -37,6 +38,12 @@ struct Boundary {
   // Segment s runs from points[s] to its loop successor; segments and points share indices.
   std::size_t num_segments() const { return points.size(); }
   std::uint32_t segment_end(std::uint32_t s) const { return next[s]; }
+  // The largest coordinate magnitude, and the spacing of doubles there (one ulp): how near two
+  // points of this input can be and still differ.
+  double largest_coordinate() const { return std::max({std::abs(xmin), std::abs(xmax), std::abs(ymin), std::abs(ymax)}); }
+  double coordinate_ulp() const {
+    return std::nextafter(largest_coordinate(), std::numeric_limits<double>::infinity()) - largest_coordinate();
+  }
 };
 
 // The point a + t (b - a), rounded once where b - a is exact (ends within a factor of two of

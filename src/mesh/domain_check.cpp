@@ -62,8 +62,7 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
 
   // Boundary nodes within a few rounding errors of the polyline (they are constructed on it).
   const double diag = std::hypot(b.xmax - b.xmin, b.ymax - b.ymin);
-  const double largest = std::max({std::abs(b.xmin), std::abs(b.xmax), std::abs(b.ymin), std::abs(b.ymax)});
-  const double tolerance = std::max(1e-10 * diag, 16 * std::numeric_limits<double>::epsilon() * largest);
+  const double tolerance = std::max(1e-10 * diag, 16 * std::numeric_limits<double>::epsilon() * b.largest_coordinate());
   std::vector<char> on_boundary(mesh.num_nodes(), 0);
   for (const auto& [a, c] : edges) on_boundary[a] = on_boundary[c] = 1;
   std::vector<std::uint32_t> near;

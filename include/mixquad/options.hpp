@@ -64,6 +64,17 @@ struct SizePoint {
   double x = 0, y = 0, size = 0;
 };
 
+// How the boundary band is built (Options::band).
+struct BoundaryFitOptions {
+  // Core nodes stay at least this fraction of their element's cell size from the boundary.
+  double core_margin = 0.5;
+  // A projected point closer than this fraction of the cell size to an input vertex or to
+  // another projected point on the same segment is dropped (the other point serves).
+  double snap_fraction = 0.3;
+  // The band's triangles are refined (bounded Delaunay refinement) up to this smallest angle.
+  double refine_angle_deg = 20.0;
+};
+
 struct Options {
   int all_level = 0;      // -a: every quadrant inside or crossing the domain to this level
   int surface_level = 0;  // -s: every quadrant crossing the boundary to this level
@@ -77,6 +88,7 @@ struct Options {
   // piece_extra_levels deeper, until none holds two pieces of the boundary.
   int feature_extra_levels = 16;
   int piece_extra_levels = 6;
+  BoundaryFitOptions band;
   // Constrained smoothing of the boundary band (boundary nodes slide, features stay).
   bool smooth = true;
   int smoothing_iterations = 10;

@@ -28,16 +28,6 @@
 
 namespace mixquad {
 
-struct BoundaryFitOptions {
-  // Core nodes stay at least this fraction of their element's cell size from the boundary.
-  double core_margin = 0.5;
-  // A projected point closer than this fraction of the cell size to an input vertex or to
-  // another projected point on the same segment is dropped (the other point serves).
-  double snap_fraction = 0.3;
-  // The band's triangles are refined (bounded Delaunay refinement) up to this smallest angle.
-  double refine_angle_deg = 20.0;
-};
-
 struct FittedMesh {
   Mesh mesh;                       // core cells, then the band's triangles (cell_leaf kNoLeaf)
   std::vector<NodeMotion> motion;  // how smoothing may move each node

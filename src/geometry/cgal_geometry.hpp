@@ -79,7 +79,6 @@ class CgalGeometry final : public Geometry {
   // Per boundary loop: nesting depth and whether the domain lies inside it.
   std::vector<int> loop_depth_;
   std::vector<char> loop_encloses_domain_;
-  std::vector<CGAL::Polygon_with_holes_2<K>> regions_;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -340,14 +339,14 @@ void CgalGeometry<K>::build_boundary(const InputPolylines& input, const LoopNest
       b.xmax = std::max(b.xmax, v.x);
       b.ymin = std::min(b.ymin, v.y);
       b.ymax = std::max(b.ymax, v.y);
-      // Shoelace about the loop's first vertex: no cancellation far from the origin.
-      const Point2& o = b.points[first];
-      b.area += 0.5 * ((v.x - o.x) * (q.y - o.y) - (q.x - o.x) * (v.y - o.y));
     }
   }
 
   // One Polygon_with_holes_2 per face of the domain: an enclosing loop and the loops directly
-  // inside it.
+  // inside it (clockwise, so of negative area). The domain's area is theirs, on the kernel's
+  // arithmetic (exact on Epeck, rounded once); CGAL sums triangles about each loop's first
+  // vertex, so there is no cancellation far from the origin.
+  typename K::FT area = 0;
   for (std::size_t k = 0; k < n; ++k) {
     if (new_index[k] < 0 || !included[k]) continue;
     const std::uint32_t l = new_index[k];
@@ -358,8 +357,10 @@ void CgalGeometry<K>::build_boundary(const InputPolylines& input, const LoopNest
       const std::uint32_t h = new_index[c];
       region.add_hole(CGAL::Polygon_2<K>(pts.begin() + b.loop_offset[h], pts.begin() + b.loop_offset[h + 1]));
     }
-    regions_.push_back(std::move(region));
+    area += region.outer_boundary().area();
+    for (auto hole = region.holes_begin(); hole != region.holes_end(); ++hole) area += hole->area();
   }
+  b.area = CGAL::to_double(area);
 
   pts_ = std::move(pts);
   next_ = b.next;

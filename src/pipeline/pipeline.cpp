@@ -186,7 +186,7 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   check_invariant([&] { return check_mesh(conforming.mesh).valid(); }, "conform", "a valid conforming mesh");
   if (options.fit_boundary) {
     enter("fit boundary");
-    FittedMesh fitted = fit_boundary(conforming, tree, geometry, BoundaryFitOptions{});
+    FittedMesh fitted = fit_boundary(conforming, tree, geometry, options.band);
     clock.lap("fit boundary");
     // Smooth the band's triangles, pair them into quads, smooth again.
     const int iterations = options.smooth ? options.smoothing_iterations : 0;

@@ -125,6 +125,29 @@ TEST(Pipeline, AMeshThatFailsTheCheckIsNeverReturned) {
   EXPECT_FALSE(check_fitted_mesh(broken.mesh, domain).valid());
 }
 
+// Options::band reaches the band: without Delaunay refinement of the band (a floor of 0
+// degrees) glyph A's worst angle drops, and a larger core margin changes the mesh.
+TEST(Pipeline, BandOptionsReachTheBand) {
+  Options options;
+  options.surface_level = 6;
+  const Domain domain = Domain::from_file(test::source_dir() + "/data/a.poly", options);
+  auto worst_angle = [](const Mesh& mesh) {
+    double worst = 180;
+    for (std::size_t c = 0; c < mesh.num_cells(); ++c) worst = std::min(worst, cell_min_angle_deg(mesh, c));
+    return worst;
+  };
+  const MeshResult standard = generate_mesh(domain, options);
+  Options unrefined = options;
+  unrefined.band.refine_angle_deg = 0;
+  const MeshResult plain = generate_mesh(domain, unrefined);
+  EXPECT_LT(worst_angle(plain.mesh), worst_angle(standard.mesh));
+  Options wide = options;
+  wide.band.core_margin = 1.5;
+  const MeshResult wider = generate_mesh(domain, wide);
+  EXPECT_NE(wider.mesh.xy, standard.mesh.xy);
+  EXPECT_TRUE(plain.stats.check.valid() && wider.stats.check.valid());
+}
+
 // A shape a thousand ulps wide far from the origin is meshed no finer than its doubles can
 // resolve, with a warning, and the mesh is valid.
 TEST(Pipeline, LevelsBeyondDoublePrecisionAreCappedWithAWarning) {

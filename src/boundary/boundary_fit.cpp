@@ -16,6 +16,8 @@ namespace {
 
 constexpr std::uint32_t kNone = kNoPoint;
 
+double squared_length(const Point2& a, const Point2& b) { return (b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y); }
+
 // Which triangulation regions are band. A region with a triangle on a boundary piece lies on
 // the piece's left (inside the domain) or right, which the piece's direction tells exactly;
 // the others (no piece survived the triangulation whole) are probed at the centroid of their
@@ -50,6 +52,12 @@ std::vector<char> band_regions(const TriangulationResult& tri, const BandGraph& 
     const auto& t = tri.triangles[best[r]];
     const Point2 centroid{(tri.points[t[0]].x + tri.points[t[1]].x + tri.points[t[2]].x) / 3,
                           (tri.points[t[0]].y + tri.points[t[1]].y + tri.points[t[2]].y) / 3};
+    // A region of no piece whose largest triangle is flat (meshcheck's degenerate: area at most
+    // 1e-12 of its longest edge squared) is a hair between boundary points rounded a little
+    // off their line (on doubles), outside the boundary whatever its centroid rounds to.
+    const Point2 &a = tri.points[t[0]], &b = tri.points[t[1]], &c = tri.points[t[2]];
+    const double longest2 = std::max({squared_length(a, b), squared_length(b, c), squared_length(c, a)});
+    if (side[r] == Unknown && best_area[r] <= 2e-12 * longest2) continue;
     const bool inside = side[r] != Unknown ? side[r] == Inside : g.contains(centroid);
     is_band[r] = inside && core_cell_at(m, tree, core, centroid) == kNone;
   }

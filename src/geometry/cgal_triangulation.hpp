@@ -6,6 +6,7 @@
 #include "geometry/constrained_triangulation.hpp"
 
 #include "core/measures.hpp"
+#include "geometry/geometry.hpp"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Spatial_sort_traits_adapter_2.h>
@@ -267,6 +268,25 @@ struct Band {
     }
   }
 
+  // A point meant for the segment `on` (two explicit points): exactly constructed, p is on it
+  // already; on doubles, the segment's point nearest to p, rounded once (point_along), lies
+  // within half an ulp of it, where p (the midpoint of two rounded points, say) may be an ulp
+  // or more off, outside the domain by more than the checkers allow.
+  static Point onto_segment(const std::vector<TriangulationPoint>& points, const std::array<std::uint32_t, 2>& on,
+                            const Point& p) {
+    if constexpr (kExactConstructions<T>) {
+      return p;
+    } else {
+      if (on[0] >= points.size() || on[1] >= points.size()) return p;
+      const Point2 a = points[on[0]].xy, b = points[on[1]].xy, q = rounded(p);
+      const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+      if (!(len2 > 0)) return p;
+      const double t = ((q.x - a.x) * dx + (q.y - a.y) * dy) / len2;
+      const Point2 r = point_along(a, b, std::clamp(t, 0.0, 1.0));
+      return Point(r.x, r.y);
+    }
+  }
+
   // Whether p lies strictly between a and b along the segment, and off it by a few ulps at most.
   static bool nearly_on(const Point2& a, const Point2& b, const Point2& p) {
     const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
@@ -291,7 +311,8 @@ struct Band {
 
   class GapOpener {
    public:
-    GapOpener(Cdt& cdt, const RefinementRequest& request) : cdt_(cdt), request_(request) {}
+    GapOpener(Cdt& cdt, const RefinementRequest& request, const std::vector<TriangulationPoint>& points)
+        : cdt_(cdt), request_(request), points_(points) {}
 
     void run() {
       if (!request_.local_size) return;
@@ -390,13 +411,14 @@ struct Band {
       // On the wall from `from` to `wall_end`: the input segment they lie on.
       const std::array<std::uint32_t, 2> on =
           p.from == Vertex_handle() ? std::array<std::uint32_t, 2>{kNone, kNone} : constraint_of(p.from, p.wall_end);
-      if (on[0] != kNone && request_.may_place_on_constraint && !request_.may_place_on_constraint(rounded(p.point), on))
+      const Point point = on[0] == kNone ? p.point : onto_segment(points_, on, p.point);
+      if (on[0] != kNone && request_.may_place_on_constraint && !request_.may_place_on_constraint(rounded(point), on))
         return;
       Locate_type type;
       int li;
-      const Face_handle at = cdt_.locate(p.point, type, li);
-      if (type == Cdt::FACE && crowds_a_vertex(cdt_, p.point, at, request_.min_edge_length)) return;
-      const Vertex_handle v = on[0] == kNone ? cdt_.insert(p.point, at) : insert_on_constraint(cdt_, p.point, type, at, li);
+      const Face_handle at = cdt_.locate(point, type, li);
+      if (type == Cdt::FACE && crowds_a_vertex(cdt_, point, at, request_.min_edge_length)) return;
+      const Vertex_handle v = on[0] == kNone ? cdt_.insert(point, at) : insert_on_constraint(cdt_, point, type, at, li);
       if (v->info().value != kNone || v->info().on[0] != kNone || v->info().pinned) return;  // already there
       v->info().pinned = true;
       v->info().on = on;
@@ -404,6 +426,7 @@ struct Band {
 
     Cdt& cdt_;
     const RefinementRequest& request_;
+    const std::vector<TriangulationPoint>& points_;
   };
 
   // Height of the apex of an isosceles triangle with a 30-degree apex angle over a unit base.
@@ -417,8 +440,9 @@ struct Band {
   // Bounded Ruppert refinement of the regions the request selects.
   class Refiner {
    public:
-    Refiner(Cdt& cdt, const RefinementRequest& request, const std::vector<Vertex_handle>& handle)
-        : cdt_(cdt), request_(request) {
+    Refiner(Cdt& cdt, const RefinementRequest& request, const std::vector<Vertex_handle>& handle,
+            const std::vector<TriangulationPoint>& points)
+        : cdt_(cdt), request_(request), points_(points) {
       for (const auto& e : request.frozen)
         if (handle[e[0]] != Vertex_handle() && handle[e[1]] != Vertex_handle())
           frozen_.push_back(ordered(handle[e[0]], handle[e[1]]));
@@ -560,9 +584,9 @@ struct Band {
     bool split(const Edge& e) {
       const Vertex_handle a = e.first->vertex(Cdt::cw(e.second)), b = e.first->vertex(Cdt::ccw(e.second));
       if (edge_length(e) < 2 * shortest_edge_near(e)) return false;
-      const Point mid = CGAL::midpoint(a->point(), b->point());
       // Both ends lie on one input segment (the constraint), so the midpoint does too.
       const std::array<std::uint32_t, 2> on = constraint_of(a, b);
+      const Point mid = onto_segment(points_, on, CGAL::midpoint(a->point(), b->point()));
       if (request_.may_place_on_constraint && !request_.may_place_on_constraint(rounded(mid), on)) return false;
       if constexpr (kExactConstructions<T>)
         cdt_.insert(mid, e.first)->info().on = on;
@@ -573,6 +597,7 @@ struct Band {
 
     Cdt& cdt_;
     const RefinementRequest& request_;
+    const std::vector<TriangulationPoint>& points_;
     std::vector<Pair> frozen_;
     mutable std::vector<Face_handle> conflicts_;  // scratch
   };
@@ -615,9 +640,9 @@ TriangulationResult triangulate(const Gt& traits, const std::vector<Triangulatio
     if (handle[c[0]] != handle[c[1]]) cdt.insert_constraint(handle[c[0]], handle[c[1]]);
 
   if (refinement) {
-    typename B::GapOpener opener(cdt, *refinement);
+    typename B::GapOpener opener(cdt, *refinement, points);
     opener.run();
-    typename B::Refiner refiner(cdt, *refinement, handle);
+    typename B::Refiner refiner(cdt, *refinement, handle, points);
     refiner.run();
   }
 

@@ -81,7 +81,6 @@ add_library(mixquad
   src/boundary/recombine.cpp
   src/smooth/smooth.cpp
   src/geometry/constrained_triangulation.cpp
-  src/geometry/constrained_triangulation_fast.cpp
   src/geometry/constrained_triangulation_epick.cpp
   src/geometry/constrained_triangulation_epeck.cpp
   src/mesh/mesh_check.cpp

@@ -9,6 +9,7 @@
 #include "geometry/geometry.hpp"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/property_map.h>
 #include <CGAL/spatial_sort.h>
@@ -41,39 +42,44 @@ struct RegionLabel {
 };
 
 // Traits around kernel K that count the triangulation's two decisions, orientation and
-// in-circle, and how many of them kernel Shadow (when it is not K) decides otherwise on the same
-// doubles (--verify-predicates).
-template <class K, class Shadow = K>
+// in-circle, and (with compare_with_doubles) how many of them plain doubles decide otherwise
+// on the same coordinates (--verify-predicates under --kernel fast).
+template <class K>
 struct CountingTraits : K {
-  template <class Decide, class ShadowDecide>
+  using Doubles = CGAL::Simple_cartesian<double>;
+  template <class Decide, class DoublesDecide>
   struct Counted {
     Decide decide;
     TriangulationTally::Count* count;  // null: not counting
+    bool compare_with_doubles;
     template <class... P>
     auto operator()(const P&... p) const {
       const auto answer = decide(p...);
       if (count) {
         ++count->calls;
-        if constexpr (!std::is_same_v<Shadow, K>)
-          if (answer != ShadowDecide()(typename Shadow::Point_2(CGAL::to_double(p.x()), CGAL::to_double(p.y()))...))
-            ++count->disagreements;
+        if (compare_with_doubles &&
+            answer != DoublesDecide()(Doubles::Point_2(CGAL::to_double(p.x()), CGAL::to_double(p.y()))...))
+          ++count->disagreements;
       }
       return answer;
     }
   };
-  using Orientation_2 = Counted<typename K::Orientation_2, typename Shadow::Orientation_2>;
-  using Side_of_oriented_circle_2 = Counted<typename K::Side_of_oriented_circle_2, typename Shadow::Side_of_oriented_circle_2>;
+  using Orientation_2 = Counted<typename K::Orientation_2, Doubles::Orientation_2>;
+  using Side_of_oriented_circle_2 = Counted<typename K::Side_of_oriented_circle_2, Doubles::Side_of_oriented_circle_2>;
 
-  explicit CountingTraits(TriangulationTally* tally = nullptr) : tally_(tally) {}
+  explicit CountingTraits(TriangulationTally* tally = nullptr, bool compare_with_doubles = false)
+      : tally_(tally), compare_with_doubles_(compare_with_doubles) {}
   Orientation_2 orientation_2_object() const {
-    return Orientation_2{K::orientation_2_object(), tally_ ? &tally_->orientation : nullptr};
+    return Orientation_2{K::orientation_2_object(), tally_ ? &tally_->orientation : nullptr, compare_with_doubles_};
   }
   Side_of_oriented_circle_2 side_of_oriented_circle_2_object() const {
-    return Side_of_oriented_circle_2{K::side_of_oriented_circle_2_object(), tally_ ? &tally_->in_circle : nullptr};
+    return Side_of_oriented_circle_2{K::side_of_oriented_circle_2_object(), tally_ ? &tally_->in_circle : nullptr,
+                                     compare_with_doubles_};
   }
 
  private:
   TriangulationTally* tally_;
+  bool compare_with_doubles_;
 };
 
 }  // namespace mixquad::band_triangulation
@@ -81,8 +87,8 @@ struct CountingTraits : K {
 // Point location walks on doubles first where the kernel allows it (Epick, Epeck); so it does
 // around them (without this, the walks differ and so do the vertices' order and the mesh's
 // numbering).
-template <class K, class Shadow>
-struct CGAL::Triangulation_structural_filtering_traits<mixquad::band_triangulation::CountingTraits<K, Shadow>>
+template <class K>
+struct CGAL::Triangulation_structural_filtering_traits<mixquad::band_triangulation::CountingTraits<K>>
     : CGAL::Triangulation_structural_filtering_traits<K> {};
 
 namespace mixquad::band_triangulation {

@@ -7,11 +7,14 @@ TriangulationResult constrained_triangulation(const std::vector<TriangulationPoi
                                               const RefinementRequest* refinement, Kernel kernel,
                                               TriangulationTally* tally) {
   switch (kernel) {
-    case Kernel::Fast: return constrained_triangulation_fast(points, constraints, refinement, tally);
-    case Kernel::Epick: return constrained_triangulation_epick(points, constraints, refinement, tally);
+    // Point location walks on plain-double predicates cycled forever (a 4270:1 rectangle
+    // turned off the axes): the fast kernel's band decides on Epick, and counts how many of
+    // its decisions plain doubles would get wrong.
+    case Kernel::Fast: return constrained_triangulation_epick(points, constraints, refinement, tally, true);
+    case Kernel::Epick: return constrained_triangulation_epick(points, constraints, refinement, tally, false);
     case Kernel::Epeck: break;
   }
-  return constrained_triangulation_epeck(points, constraints, refinement, tally);
+  return constrained_triangulation_epeck(points, constraints, refinement, tally, false);
 }
 
 }  // namespace mixquad

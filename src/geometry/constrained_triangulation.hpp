@@ -84,15 +84,15 @@ TriangulationResult constrained_triangulation(const std::vector<TriangulationPoi
                                               const RefinementRequest* refinement = nullptr,
                                               Kernel kernel = Kernel::Epeck, TriangulationTally* tally = nullptr);
 
-// The same on one kernel each (constrained_triangulation_<kernel>.cpp).
-TriangulationResult constrained_triangulation_fast(const std::vector<TriangulationPoint>& points,
-                                                   const std::vector<std::array<std::uint32_t, 2>>& constraints,
-                                                   const RefinementRequest* refinement, TriangulationTally* tally);
+// The same on one kernel each (constrained_triangulation_<kernel>.cpp); compare_with_doubles
+// counts, into the tally, the decisions plain doubles would get wrong.
 TriangulationResult constrained_triangulation_epick(const std::vector<TriangulationPoint>& points,
                                                     const std::vector<std::array<std::uint32_t, 2>>& constraints,
-                                                    const RefinementRequest* refinement, TriangulationTally* tally);
+                                                    const RefinementRequest* refinement, TriangulationTally* tally,
+                                                    bool compare_with_doubles);
 TriangulationResult constrained_triangulation_epeck(const std::vector<TriangulationPoint>& points,
                                                     const std::vector<std::array<std::uint32_t, 2>>& constraints,
-                                                    const RefinementRequest* refinement, TriangulationTally* tally);
+                                                    const RefinementRequest* refinement, TriangulationTally* tally,
+                                                    bool compare_with_doubles);
 
 }  // namespace mixquad

@@ -73,6 +73,9 @@ struct BoundaryFitOptions {
   double snap_fraction = 0.3;
   // The band's triangles are refined (bounded Delaunay refinement) up to this smallest angle.
   double refine_angle_deg = 20.0;
+  // Triangulate the band with exact constructions (Epeck) whatever the kernel. Off, it follows
+  // the kernel, and a mesh whose band fails the check is made again with exact constructions.
+  bool exact_constructions = false;
 };
 
 struct Options {

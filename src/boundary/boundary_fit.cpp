@@ -123,7 +123,8 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
   TriangulationTally tally;
   TriangulationTally* counting = geometry.counts_decisions() ? &tally : nullptr;
   const TriangulationResult tri =
-      constrained_triangulation(band.points, band.constraints, &refinement, geometry.kernel(), counting);
+      constrained_triangulation(band.points, band.constraints, &refinement,
+                                options.exact_constructions ? Kernel::Epeck : geometry.kernel(), counting);
   if (counting) {
     geometry.record_decisions("band orientation", tally.orientation.calls, tally.orientation.disagreements);
     geometry.record_decisions("band in-circle", tally.in_circle.calls, tally.in_circle.disagreements);

@@ -184,9 +184,10 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   ConformingMesh conforming = conform(tree, options.transitions);
   clock.lap("conform");
   check_invariant([&] { return check_mesh(conforming.mesh).valid(); }, "conform", "a valid conforming mesh");
-  if (options.fit_boundary) {
+  // Fits the boundary and smooths the band, on the band options given.
+  auto fitted_mesh = [&](const BoundaryFitOptions& band) {
     enter("fit boundary");
-    FittedMesh fitted = fit_boundary(conforming, tree, geometry, options.band);
+    FittedMesh fitted = fit_boundary(conforming, tree, geometry, band);
     clock.lap("fit boundary");
     // Smooth the band's triangles, pair them into quads, smooth again.
     const int iterations = options.smooth ? options.smoothing_iterations : 0;
@@ -194,15 +195,26 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
     recombine_band(fitted.mesh, kMinRecombinedQuadJacobian);
     smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations);
     clock.lap("smooth");
-    result.mesh = std::move(fitted.mesh);
-  } else {
-    result.mesh = std::move(conforming.mesh);
-  }
-  if (options.before_check) options.before_check(result.mesh);
-  if (options.check) {
-    result.stats.check = options.fit_boundary ? check_fitted_mesh(result.mesh, domain.geometry()) : check_mesh(result.mesh);
+    return std::move(fitted.mesh);
+  };
+  auto checked = [&](Mesh& mesh) {
+    if (options.before_check) options.before_check(mesh);
+    result.stats.check = options.fit_boundary ? check_fitted_mesh(mesh, domain.geometry()) : check_mesh(mesh);
     clock.lap("check");
-    if (!result.stats.check.valid()) throw InvalidMeshError(result.stats.check);
+    return result.stats.check.valid();
+  };
+  result.mesh = options.fit_boundary ? fitted_mesh(options.band) : std::move(conforming.mesh);
+  if (options.check && !checked(result.mesh)) {
+    // A band triangulated on doubles can fail where exact constructions do not (points a
+    // rounding off their walls): it is made again with them before the mesh is refused.
+    if (!options.fit_boundary || options.band.exact_constructions || options.kernel == Kernel::Epeck)
+      throw InvalidMeshError(result.stats.check);
+    BoundaryFitOptions exact = options.band;
+    exact.exact_constructions = true;
+    result.mesh = fitted_mesh(exact);
+    if (!checked(result.mesh)) throw InvalidMeshError(result.stats.check);
+    result.stats.warnings.push_back("the boundary band failed the check on doubles and was made again with exact "
+                                    "constructions");
   }
 
   result.quadtree = snapshot_of(tree, result.mesh);

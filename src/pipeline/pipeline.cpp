@@ -184,7 +184,7 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   ConformingMesh conforming = conform(tree, options.transitions);
   clock.lap("conform");
   check_invariant([&] { return check_mesh(conforming.mesh).valid(); }, "conform", "a valid conforming mesh");
-  // Fits the boundary and smooths the band, on the band options given.
+  // Fits the boundary and smooths the band, on the band options given (then the test hook).
   auto fitted_mesh = [&](const BoundaryFitOptions& band) {
     enter("fit boundary");
     FittedMesh fitted = fit_boundary(conforming, tree, geometry, band);
@@ -195,15 +195,20 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
     recombine_band(fitted.mesh, kMinRecombinedQuadJacobian);
     smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations);
     clock.lap("smooth");
+    if (options.before_check) options.before_check(fitted.mesh);
     return std::move(fitted.mesh);
   };
-  auto checked = [&](Mesh& mesh) {
-    if (options.before_check) options.before_check(mesh);
+  auto checked = [&](const Mesh& mesh) {
     result.stats.check = options.fit_boundary ? check_fitted_mesh(mesh, domain.geometry()) : check_mesh(mesh);
     clock.lap("check");
     return result.stats.check.valid();
   };
-  result.mesh = options.fit_boundary ? fitted_mesh(options.band) : std::move(conforming.mesh);
+  if (options.fit_boundary) {
+    result.mesh = fitted_mesh(options.band);
+  } else {
+    result.mesh = std::move(conforming.mesh);
+    if (options.before_check) options.before_check(result.mesh);
+  }
   if (options.check && !checked(result.mesh)) {
     // A band triangulated on doubles can fail where exact constructions do not (points a
     // rounding off their walls): it is made again with them before the mesh is refused.

@@ -38,6 +38,7 @@ set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL 5.5 REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(OpenMP)
+find_package(nlohmann_json 3.2 REQUIRED)
 
 include(GNUInstallDirs)
 
@@ -49,6 +50,9 @@ add_library(mixquad
   src/io/poly_reader.cpp
   src/io/mdl_reader.cpp
   src/io/off_reader.cpp
+  src/io/rings.cpp
+  src/io/geojson_reader.cpp
+  src/io/wkt_reader.cpp
   src/io/read_input.cpp
   src/io/refinement_files.cpp
   src/io/atomic_file.cpp
@@ -96,18 +100,50 @@ target_include_directories(mixquad
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(mixquad PRIVATE CGAL::CGAL)
+target_link_libraries(mixquad PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(mixquad PRIVATE OpenMP::OpenMP_CXX)
 endif()
 target_compile_options(mixquad PRIVATE -Wall -Wextra)
 set_target_properties(mixquad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(mixquad_cli src/cli/main.cpp src/cli/options_parser.cpp)
+# The command line's options, shared by the CLI and the Python module (one set of names).
+add_library(mixquad_cli_options STATIC src/cli/options_parser.cpp)
+target_include_directories(mixquad_cli_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(mixquad_cli_options PUBLIC mixquad Boost::program_options)
+target_compile_options(mixquad_cli_options PRIVATE -Wall -Wextra)
+set_target_properties(mixquad_cli_options PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(mixquad_cli src/cli/main.cpp)
 set_target_properties(mixquad_cli PROPERTIES OUTPUT_NAME mixquad)
-target_include_directories(mixquad_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(mixquad_cli PRIVATE mixquad Boost::program_options)
+target_link_libraries(mixquad_cli PRIVATE mixquad_cli_options)
 target_compile_options(mixquad_cli PRIVATE -Wall -Wextra)
+
+# The Python module (import mixquad), built for the system interpreter where pybind11 is found.
+# It lands in BUILD/python/ and installs into that interpreter's dist-packages under the prefix.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG QUIET)
+option(MIXQUAD_PYTHON "Build the Python module (needs pybind11-dev and python3-dev)" ${pybind11_FOUND})
+if(MIXQUAD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "MIXQUAD_PYTHON needs pybind11 (apt-get install pybind11-dev python3-dev)")
+  endif()
+  pybind11_add_module(mixquad_python MODULE src/python/module.cpp)
+  set_target_properties(mixquad_python PROPERTIES OUTPUT_NAME mixquad
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+  target_link_libraries(mixquad_python PRIVATE mixquad_cli_options)
+  target_compile_options(mixquad_python PRIVATE -Wall -Wextra)
+  if(NOT DEFINED MIXQUAD_PYTHON_INSTALL_DIR)
+    # Debian's interpreter looks in PREFIX/lib/python3.X/dist-packages (for /usr/local).
+    execute_process(COMMAND ${Python_EXECUTABLE} -c
+      "import os, sys, sysconfig; p = sysconfig.get_path('platlib'); b = next((b for b in ('/usr/local', sys.prefix) if p.startswith(b + '/')), None); print(os.path.relpath(p, b) if b else p)"
+      OUTPUT_VARIABLE MIXQUAD_PYTHON_INSTALL_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+  endif()
+  install(TARGETS mixquad_python LIBRARY DESTINATION ${MIXQUAD_PYTHON_INSTALL_DIR})
+endif()
 
 # Installation and find_package(mixquad) support.
 install(TARGETS mixquad EXPORT mixquadTargets

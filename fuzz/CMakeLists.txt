@@ -25,7 +25,7 @@ function(mixquad_fuzz_target name source)
   endif()
 endfunction()
 
-foreach(ext poly mdl off reg oct txt)
+foreach(ext poly mdl off geojson wkt reg oct txt)
   mixquad_fuzz_target(${ext} fuzz_reader.cpp MIXQUAD_FUZZ_EXTENSION="${ext}")
 endforeach()
 mixquad_fuzz_target(pipeline fuzz_pipeline.cpp)

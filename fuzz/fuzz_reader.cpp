@@ -1,5 +1,5 @@
 // libFuzzer target for one reader, chosen at compile time by MIXQUAD_FUZZ_EXTENSION
-// ("poly", "mdl", "off", "reg", "oct" or "txt" for element lists). The input bytes become a
+// ("poly", "mdl", "off", "geojson", "wkt", "reg", "oct" or "txt" for element lists). The input bytes become a
 // file with that extension; the reader must either return or throw InputError. Anything else
 // (another exception, a crash, a hang, a leak, a sanitizer report) is a finding.
 #include <unistd.h>

@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets with clang (ASan + UBSan) and runs each for SECONDS seconds
 # (default 60) from its committed seeds (fuzz/corpus/TARGET/); the inputs that find new code
 # go to build-fuzz/corpus/TARGET/, which later runs start from too.
-#   scripts/fuzz.sh [SECONDS] [TARGET...]      targets: poly mdl off reg oct txt pipeline
+#   scripts/fuzz.sh [SECONDS] [TARGET...]      targets: poly mdl off geojson wkt reg oct txt pipeline
 # A crash, leak, hang (>60 s per input) or sanitizer report stops the target and leaves the
 # input as fuzz/crash-*; keep each as a regression input under fuzz/corpus/TARGET/.
 set -eu
@@ -10,7 +10,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(poly mdl off reg oct txt pipeline)
+[ ${#targets[@]} -gt 0 ] || targets=(poly mdl off geojson wkt reg oct txt pipeline)
 build=$here/build-fuzz
 CXX=clang++ cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMIXQUAD_FUZZ=ON \
   -DMIXQUAD_BUILD_BENCHMARKS=OFF -DMIXQUAD_BUILD_EXAMPLES=OFF >/dev/null

@@ -7,6 +7,8 @@ packages=(
   build-essential cmake ccache
   libcgal-dev libgmp-dev libmpfr-dev libboost-program-options-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # The GeoJSON reader; the Python module (pybind11, the interpreter's headers) and its tests.
+  nlohmann-json3-dev pybind11-dev python3-dev python3-pytest
   # The independent mesh checker (meshcheck.py) used by the tests, and SVG to PNG.
   python3 python3-numpy python3-meshio python3-shapely librsvg2-bin
   # The stress campaign's glyph family: whole Debian fonts, read with fontTools.

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(mixquad_tests
   io/test_readers.cpp
+  io/test_geo_readers.cpp
   io/test_writers.cpp
   quality/test_quality.cpp
   quadtree/test_quadtree.cpp
@@ -47,9 +48,14 @@ add_test(NAME cli_formats_and_modes
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/formats_and_modes.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_formats_and_modes PROPERTIES TIMEOUT 600)
 
-# find_package(mixquad) from another project, against an installed copy.
+# find_package(mixquad) from another project, against an installed copy; with the Python
+# module, its installed copy imports and meshes too.
+if(MIXQUAD_PYTHON)
+  set(installed_python ${Python_EXECUTABLE} ${MIXQUAD_PYTHON_INSTALL_DIR})
+endif()
 add_test(NAME install_find_package
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/find_package_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/find_package_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+          ${installed_python})
 set_tests_properties(install_find_package PROPERTIES TIMEOUT 300)
 
 # The stress campaign's regression inputs (tests/stress/regressions/MANIFEST), and a seeded
@@ -72,4 +78,12 @@ endif()
 find_program(ANY_PYTHON3 python3)
 if(ANY_PYTHON3)
   add_test(NAME include_layers COMMAND ${ANY_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py ${PROJECT_SOURCE_DIR})
+endif()
+
+# The Python module (pytest): the same meshes and errors as the command line, meshio read-back.
+if(MIXQUAD_PYTHON)
+  add_test(NAME python_module
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python MIXQUAD_BIN=$<TARGET_FILE:mixquad_cli>
+            ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES TIMEOUT 600)
 endif()

@@ -42,9 +42,17 @@ struct InputLoop {
   int line = 0;  // line of the first segment of the loop
 };
 
+// Formats without vertex numbers (GeoJSON, WKT) name vertices by their ring: the vertices
+// first .. (the next ring's first - 1) are the points of the ring called `name`.
+struct NamedRing {
+  std::uint32_t first = 0;
+  std::string name;  // "feature 3, polygon 2, ring 1"
+};
+
 struct InputPolylines {
   std::string file;               // path as given, used in every message
   int index_base = 1;             // numbering used by the file, for messages (0 or 1)
+  std::vector<NamedRing> rings;   // in order of `first`; empty: vertices are named by number
   std::vector<Point2> points;
   std::vector<int> point_line;    // source line per point
   std::vector<InputSegment> segments;
@@ -52,8 +60,10 @@ struct InputPolylines {
   std::vector<int> hole_line;
   std::vector<InputLoop> loops;   // filled by assemble_loops()
 
-  // "vertex N" as the file numbers it.
+  // "vertex N" as the file numbers it, or "feature 3, ring 1, point 5" for named rings.
   std::string vertex_name(std::uint32_t i) const;
+  // "vertices 3 and 5", or the two names for named rings.
+  std::string vertex_pair_name(std::uint32_t a, std::uint32_t b) const;
 };
 
 }  // namespace mixquad

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "mixquad/input.hpp"
 
@@ -14,7 +15,19 @@ InputPolylines read_poly(const std::string& path);
 InputPolylines read_mdl(const std::string& path);
 // OFF: vertices x y z (constant z), each face is a closed polyline.
 InputPolylines read_off(const std::string& path);
-// Chooses the reader by the file's extension (.poly, .mdl, .off).
+// GeoJSON: Polygon and MultiPolygon geometries, bare or in a Feature, FeatureCollection or
+// GeometryCollection; each ring is a loop (interior rings bound holes), positions [x, y, ...].
+// Errors name the place: "FILE: feature 3, polygon 2, ring 1: the ring is not closed".
+InputPolylines read_geojson(const std::string& path);
+// WKT: one POLYGON or MULTIPOLYGON of x y positions, read with Boost.Geometry; errors name the
+// line and the ring ("FILE:4: polygon 2, ring 1: ...").
+InputPolylines read_wkt(const std::string& path);
+// Loops given in memory (the Python module's lists of arrays): each a closed polyline, its first
+// point repeated at the end or not. Vertices are named "loop 2, point 5" in messages, which
+// name `source` as the file; `holes` are hole points (Triangle's rule), empty for nesting.
+InputPolylines polylines_from_loops(const std::vector<std::vector<Point2>>& loops,
+                                    const std::vector<Point2>& holes, const std::string& source);
+// Chooses the reader by the file's extension (.poly, .mdl, .off, .geojson, .json, .wkt).
 InputPolylines read_input(const std::string& path);
 
 // Topological checks and loop assembly (no geometry beyond exact coordinate equality):

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
-#include <memory>
 #include <iostream>
 #include <string>
 
@@ -51,18 +50,6 @@ void print_predicate_checks(const mixquad::MeshStats& s) {
     std::printf("  %-14s %-26s %12zu %10zu\n", c.stage.c_str(), c.query.c_str(), c.calls, c.disagreements);
 }
 
-// Reads the files the refinement options name into the options (errors name the file).
-void load_refinement_inputs(const mixquad::cli::Request& request, mixquad::Options& options) {
-  if (!request.block_file.empty()) options.blocks = mixquad::read_block_file(request.block_file);
-  for (const auto& r : request.region_files) options.regions.push_back({mixquad::read_input(r.path), r.level});
-  for (const auto& w : request.drawing_files) options.drawings.push_back({mixquad::read_input(w.path), w.level});
-  if (request.oct_file.empty()) return;
-  auto start = std::make_shared<mixquad::QuadtreeSnapshot>(mixquad::read_quadtree_file(request.oct_file));
-  if (!request.list_file.empty())
-    options.refine_elements = mixquad::read_element_list(request.list_file, start->element_leaf.size());
-  options.start_from = std::move(start);
-}
-
 // The test hook MIXQUAD_TEST_BREAK_MESH=1 runs this on the finished mesh before its check, so
 // the tests can see that a mesh the checker rejects is never written.
 void reverse_first_cell(mixquad::Mesh& mesh) {
@@ -82,8 +69,7 @@ int run(const mixquad::cli::Request& request, mixquad::RunOutcome& outcome, mixq
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const std::string& w : domain.warnings()) std::cerr << w << "\n";
 
-  mixquad::Options options = request.options;
-  load_refinement_inputs(request, options);
+  mixquad::Options options = mixquad::cli::load_meshing_options(request);
   if (std::getenv("MIXQUAD_TEST_BREAK_MESH")) options.before_check = reverse_first_cell;
   result = mixquad::generate_mesh(domain, options);
   for (const std::string& w : result.stats.warnings) std::cerr << "mixquad: warning: " << request.input << ": " << w << "\n";

@@ -3,7 +3,11 @@
 #include <boost/program_options.hpp>
 
 #include <cmath>
+#include <memory>
 #include <sstream>
+
+#include "mixquad/io.hpp"
+#include "mixquad/refinement_files.hpp"
 
 namespace po = boost::program_options;
 
@@ -19,7 +23,7 @@ po::options_description describe_options() {
   d.add_options()
       ("help,h", "show this help and exit")
       ("version", "print the version and exit")
-      ("poly,p", po::value<std::string>()->value_name("FILE"), "input domain: Triangle .poly (or .off)")
+      ("poly,p", po::value<std::string>()->value_name("FILE"), "input domain: Triangle .poly, OFF, GeoJSON (.geojson, .json) or WKT (.wkt)")
       ("mdl,d", po::value<std::string>()->value_name("FILE"), "input domain: MixedQuadTree .mdl")
       ("output,u", po::value<std::string>()->value_name("NAME"),
        "output name without extension (default: the input's name)")
@@ -248,6 +252,22 @@ Request parse_command_line(int argc, const char* const* argv) {
     throw UsageError{"--max-elements " + max_elements + ": give a whole number of elements, at least 1"};
   r.options.max_elements = static_cast<std::size_t>(bound);
   return r;
+}
+
+bool is_long_option(const std::string& name) {
+  return describe_options().find_nothrow(name, /*approx=*/false) != nullptr;
+}
+
+Options load_meshing_options(const Request& request) {
+  Options options = request.options;
+  if (!request.block_file.empty()) options.blocks = read_block_file(request.block_file);
+  for (const auto& r : request.region_files) options.regions.push_back({read_input(r.path), r.level});
+  for (const auto& w : request.drawing_files) options.drawings.push_back({read_input(w.path), w.level});
+  if (request.oct_file.empty()) return options;
+  auto start = std::make_shared<QuadtreeSnapshot>(read_quadtree_file(request.oct_file));
+  if (!request.list_file.empty()) options.refine_elements = read_element_list(request.list_file, start->element_leaf.size());
+  options.start_from = std::move(start);
+  return options;
 }
 
 }  // namespace mixquad::cli

@@ -43,4 +43,11 @@ struct UsageError {
 
 Request parse_command_line(int argc, const char* const* argv);
 
+// Whether NAME (without its dashes) is one of the long options, e.g. "surface", "no-smooth".
+bool is_long_option(const std::string& name);
+
+// The request's meshing options with the refinement files it names (-b, -r, -w, -c, -l) read
+// in; their errors are InputErrors naming the file.
+Options load_meshing_options(const Request& request);
+
 }  // namespace mixquad::cli

@@ -66,6 +66,8 @@ class CgalGeometry final : public Geometry {
   bool on_boundary(const Point_2& p) const;
   int segment_file_number(const InputPolylines& input, std::uint32_t s) const;
   int segment_line(const InputPolylines& input, std::uint32_t s) const;
+  // "segments 3 and 7", or for named rings "the edges from <vertex> and <vertex>".
+  std::string segment_pair_name(const InputPolylines& input, std::uint32_t s, std::uint32_t t) const;
 
   Kernel kind_;
   // Working segment set: while validating, the input loops as walked; afterwards, the oriented
@@ -127,6 +129,14 @@ int CgalGeometry<K>::segment_file_number(const InputPolylines& input, std::uint3
 }
 
 template <class K>
+std::string CgalGeometry<K>::segment_pair_name(const InputPolylines& input, std::uint32_t s,
+                                               std::uint32_t t) const {
+  if (!input.rings.empty()) return "the edges from " + input.vertex_pair_name(input_vertex_[s], input_vertex_[t]);
+  return "segments " + std::to_string(segment_file_number(input, s)) + " and " +
+         std::to_string(segment_file_number(input, t));
+}
+
+template <class K>
 int CgalGeometry<K>::segment_line(const InputPolylines& input, std::uint32_t s) const {
   const int n = segment_file_number(input, s) - input.index_base;
   return n >= 0 && n < static_cast<int>(input.segments.size()) ? input.segments[n].line : 0;
@@ -160,13 +170,12 @@ void CgalGeometry<K>::check_intersections(const InputPolylines& input) const {
       const std::uint32_t ls = loop_of_[s], lt = loop_of_[t];
       if (ls == lt) {
         msg << "the loop through " << input.vertex_name(input_vertex_[loop_offset_[ls]]) << " ("
-            << loop_offset_[ls + 1] - loop_offset_[ls] << " vertices) intersects itself: segments "
-            << segment_file_number(input, s) << " and " << segment_file_number(input, t) << " meet";
+            << loop_offset_[ls + 1] - loop_offset_[ls] << " vertices) intersects itself: "
+            << segment_pair_name(input, s, t) << " meet";
       } else {
-        msg << "the loops through vertices " << input_vertex_[loop_offset_[ls]] + input.index_base
-            << " and " << input_vertex_[loop_offset_[lt]] + input.index_base
-            << " cross or touch: segments " << segment_file_number(input, s) << " and "
-            << segment_file_number(input, t) << " meet";
+        msg << "the loops through "
+            << input.vertex_pair_name(input_vertex_[loop_offset_[ls]], input_vertex_[loop_offset_[lt]])
+            << " cross or touch: " << segment_pair_name(input, s, t) << " meet";
       }
       throw InputError(input.file, std::max(segment_line(input, s), segment_line(input, t)), msg.str());
     }

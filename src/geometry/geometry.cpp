@@ -25,7 +25,7 @@ std::unique_ptr<Geometry> make_geometry(const InputPolylines& input, Kernel kern
   if (v != std::numeric_limits<std::uint32_t>::max() && b.min_separation <= 1.5 * b.coordinate_ulp()) {
     const std::uint32_t k = b.input_vertex[v];
     throw InputError(input.file, k < input.point_line.size() ? input.point_line[k] : 0,
-                     "vertex " + std::to_string(k + input.index_base) +
+                     input.vertex_name(k) +
                          " is within 1.5 ulps of a segment not its own (or of another vertex): doubles cannot keep "
                          "them apart at these coordinates");
   }

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <string>
 
 #include "mixquad/input.hpp"
@@ -19,10 +20,25 @@ InputError::InputError(const std::string& file, int line, const std::string& mes
       message_(message) {}
 
 std::string InputPolylines::vertex_name(std::uint32_t i) const {
+  if (!rings.empty()) {
+    const auto after = std::upper_bound(rings.begin(), rings.end(), i,
+                                        [](std::uint32_t v, const NamedRing& r) { return v < r.first; });
+    if (after != rings.begin()) {
+      const NamedRing& ring = *(after - 1);
+      return ring.name + ", point " + std::to_string(std::uint64_t{i} - ring.first + 1);
+    }
+  }
   // Readers store "file number - index_base" modulo 2^32, so a 0 in a 1-based file becomes
   // 2^32-1 (always out of range); adding the base back modulo 2^32 names it "vertex 0".
   return "vertex " +
          std::to_string(static_cast<std::uint32_t>(i + static_cast<std::uint32_t>(index_base)));
+}
+
+std::string InputPolylines::vertex_pair_name(std::uint32_t a, std::uint32_t b) const {
+  if (!rings.empty()) return vertex_name(a) + " and " + vertex_name(b);
+  const auto base = static_cast<std::uint32_t>(index_base);
+  return "vertices " + std::to_string(static_cast<std::uint32_t>(a + base)) + " and " +
+         std::to_string(static_cast<std::uint32_t>(b + base));
 }
 
 }  // namespace mixquad

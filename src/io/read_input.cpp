@@ -160,7 +160,7 @@ void check_coincident_vertices(const InputPolylines& input, const Incidence& inc
   }
   if (second == kNone) return;
   fail(input, point_line(input, second),
-       "vertices " + vertex_number(input, first) + " and " + vertex_number(input, second) +
+       input.vertex_pair_name(first, second) +
            " have the same coordinates: loops touch or a loop touches itself");
 }
 
@@ -220,7 +220,9 @@ InputPolylines read_input(const std::string& path) {
   if (format == ".poly") return read_poly(path);
   if (format == ".mdl") return read_mdl(path);
   if (format == ".off") return read_off(path);
-  const std::string expected = "expected .poly, .mdl or .off";
+  if (format == ".geojson" || format == ".json") return read_geojson(path);
+  if (format == ".wkt") return read_wkt(path);
+  const std::string expected = "expected .poly, .mdl, .off, .geojson, .json or .wkt";
   if (ext.empty())
     throw InputError(path, 0, "unknown input format (no file extension; " + expected + ")");
   throw InputError(path, 0, "unknown input format '" + ext + "' (" + expected + ")");

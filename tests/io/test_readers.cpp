@@ -12,12 +12,14 @@
 #include <vector>
 
 #include "../test_support.hpp"
+#include "reader_fixture.hpp"
 #include "mixquad/io.hpp"
 
 namespace fs = std::filesystem;
 using mixquad::InputError;
 using mixquad::InputPolylines;
 using mixquad::test::files_in;
+using mixquad::test::Readers;
 
 namespace {
 
@@ -27,41 +29,6 @@ fs::path shared_data(const char* sub) {
   const std::string shared = mixquad::test::shared_dir();
   return shared.empty() ? fs::path() : fs::path(shared) / "data" / sub;
 }
-
-class Readers : public mixquad::test::TempDirTest {
- protected:
-
-  std::string write(const std::string& name, const std::string& content) {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path, std::ios::binary) << content;
-    return path;
-  }
-
-  // read_input + assemble_loops of an inline file.
-  InputPolylines load(const std::string& name, const std::string& content) {
-    InputPolylines input = mixquad::read_input(write(name, content));
-    mixquad::assemble_loops(input);
-    return input;
-  }
-
-  // The file must be rejected at `line` with a message containing `phrase`.
-  void expect_error(const std::string& name, const std::string& content, int line,
-                    const std::string& phrase) {
-    const std::string path = write(name, content);
-    try {
-      InputPolylines input = mixquad::read_input(path);
-      mixquad::assemble_loops(input);
-      ADD_FAILURE() << name << ": accepted, expected an error containing '" << phrase << "'";
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      EXPECT_EQ(e.line(), line) << what;
-      EXPECT_NE(what.find(phrase), std::string::npos) << what;
-      const std::string prefix = path + (line ? ":" + std::to_string(line) : std::string()) + ": ";
-      EXPECT_EQ(what.rfind(prefix, 0), 0u) << what;
-      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-    }
-  }
-};
 
 const char* const kSquare =
     "4 2 0 0\n"
@@ -236,7 +203,7 @@ TEST_F(Readers, FileLevelErrors) {
   expect_error("nul.poly", std::string("4 2 0 0\n1 0\0 0\n", 15), 0,
                "binary data (NUL byte at offset 11)");
   expect_error("unknown.xyz", kSquare, 0,
-               "unknown input format '.xyz' (expected .poly, .mdl or .off)");
+               "unknown input format '.xyz' (expected .poly, .mdl, .off, .geojson, .json or .wkt)");
   expect_error("noext", kSquare, 0, "unknown input format");
 }
 

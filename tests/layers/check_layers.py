@@ -2,7 +2,7 @@
 """The include graph of src/ points one way: each folder (a pipeline stage or a layer) may
 include only its own headers, those of the folders below it and the public type headers
 (include/mixquad/*.hpp); the public facade mixquad/mixquad.hpp (Domain, generate_mesh) only
-from the pipeline and the command line.
+from the pipeline, the command line and the Python module.
 
 usage: check_layers.py SOURCE_DIR      Prints every include that points the wrong way and
 "N passed, M failed" (files); exits 1 on any.
@@ -20,10 +20,11 @@ LAYERS = [
     ["mesh"],                 # the mesh's edges and the checker
     ["refine"], ["balance"], ["conform"], ["boundary"], ["smooth"],
     ["pipeline"],             # the stages in order, Domain, the run report
-    ["cli"],
+    ["cli"],                  # the command line's options and its main
+    ["python"],               # the Python module, over the command line's options
 ]
 RANK = {folder: rank for rank, folders in enumerate(LAYERS) for folder in folders}
-FACADE_ALLOWED = {"pipeline", "cli"}
+FACADE_ALLOWED = {"pipeline", "cli", "python"}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 
 

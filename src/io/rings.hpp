@@ -1,0 +1,30 @@
+// Closed rings given as positions with the first repeated at the end (GeoJSON, WKT), turned
+// into the loops of InputPolylines. Such inputs have no hole points: loop nesting decides,
+// which is what GeoJSON and WKT mean for valid polygons (an interior ring bounds a hole, a
+// polygon inside a hole is an island).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mixquad/input.hpp"
+
+namespace mixquad::detail {
+
+// Where a ring is in its file: its name for messages ("feature 3, ring 1") and the line it
+// starts on (0 when the format gives none).
+struct RingPlace {
+  std::string name;
+  int line = 0;
+};
+
+// Appends the ring's vertices (without the repeated last one) and segments, and names them.
+// Throws InputError "FILE[:LINE]: NAME: ..." for a ring that is not closed, has fewer than 3
+// distinct points, repeats a point consecutively, or has a coordinate that is not finite.
+void add_ring(const std::vector<Point2>& positions, const RingPlace& place, InputPolylines& input);
+
+// A parser's message (or a token) fit for a one-line error: non-printable characters become
+// '?', and beyond `limit` characters it is cut with "...".
+std::string one_line(std::string text, std::size_t limit);
+
+}  // namespace mixquad::detail

@@ -1,0 +1,207 @@
+"""The Python module against the command line: same meshes, same errors, meshio read-back.
+
+Run by CTest (python_module) as
+  PYTHONPATH=BUILD/python MIXQUAD_BIN=BUILD/mixquad /usr/bin/python3 -m pytest -q tests/python
+"""
+import os
+import pathlib
+import subprocess
+import tempfile
+import threading
+import warnings
+
+import numpy as np
+import pytest
+
+import mixquad
+
+SOURCE = pathlib.Path(__file__).resolve().parents[2]
+DATA = SOURCE / "data"
+BIN = os.environ.get("MIXQUAD_BIN", str(SOURCE / "build" / "mixquad"))
+meshio = pytest.importorskip("meshio")
+
+
+def cli_mesh(tmp, source, *flags):
+    """The CLI's mesh of SOURCE as a meshio.Mesh (legacy VTK, 17 significant digits)."""
+    base = os.path.join(tmp, "cli")
+    subprocess.run([BIN, "-p", str(source), "-u", base, "-v", "--quiet", *flags], check=True)
+    return meshio.read(base + ".vtk")
+
+
+def blocks(mesh):
+    """meshio's cells by type, its consecutive blocks of one type joined in order."""
+    out = {}
+    for block in mesh.cells:
+        out[block.type] = np.concatenate([out[block.type], block.data]) if block.type in out else block.data
+    return out
+
+
+@pytest.mark.parametrize("name,flags,options", [
+    ("a.poly", ["-s", "5"], {"surface": 5}),
+    ("box.poly", ["-a", "3", "-s", "6"], {"all": 3, "surface": 6}),
+    ("square_with_hole.off", ["-s", "4", "--kernel", "epeck", "--no-smooth"],
+     {"surface": 4, "kernel": "epeck", "smooth": False}),
+])
+def test_same_mesh_as_the_command_line(tmp_path, name, flags, options):
+    m = mixquad.mesh(DATA / name, **options)
+    cli = cli_mesh(tmp_path, DATA / name, *flags)
+    assert m.points.shape == (len(cli.points), 2)
+    assert np.array_equal(m.points, cli.points[:, :2])
+    cli_cells = blocks(cli)
+    assert np.array_equal(m.triangles, cli_cells.get("triangle", np.empty((0, 3))))
+    assert np.array_equal(m.quads, cli_cells["quad"])
+    assert m.stats["quads"] == len(m.quads) and m.stats["triangles"] == len(m.triangles)
+
+
+def test_arrays_with_nesting_or_hole_points_mesh_like_the_file():
+    outer = np.array([[0, 0], [4, 0], [4, 3], [0, 3]], dtype=float)
+    hole = [(1, 1), (1, 2), (2, 2), (2, 1), (1, 1)]  # closing point optional, any sequence
+    by_nesting = mixquad.mesh([outer, hole], surface=5)
+    by_point = mixquad.mesh([outer, hole], holes=[(1.5, 1.5)], surface=5)
+    assert len(by_nesting.quads) > 40
+    assert np.array_equal(by_nesting.points, by_point.points)
+    areas = []
+    for cells in (by_nesting.triangles, by_nesting.quads):
+        p = by_nesting.points[cells]
+        x, y = p[..., 0], p[..., 1]
+        areas.append(0.5 * np.sum(x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y, axis=1))
+    areas = np.concatenate(areas)
+    assert np.all(areas > 0)  # counter-clockwise
+    assert areas.sum() == pytest.approx(11.0, rel=1e-12)
+
+
+def test_cell_data_follows_triangles_then_quads():
+    m = mixquad.mesh(DATA / "a.poly", surface=5)
+    n = len(m.triangles) + len(m.quads)
+    assert set(m.cell_data) == {"level", "min_angle", "scaled_jacobian"}
+    for values in m.cell_data.values():
+        assert values.shape == (n,)
+    quads = m.cell_data["min_angle"][len(m.triangles):]
+    p = m.points[m.quads]
+    edge = np.roll(p, -1, axis=1) - p
+    prev = np.roll(edge, 1, axis=1)
+    cos = -np.sum(edge * prev, axis=2) / (np.linalg.norm(edge, axis=2) * np.linalg.norm(prev, axis=2))
+    assert np.allclose(quads, np.degrees(np.arccos(np.clip(cos, -1, 1))).min(axis=1), atol=1e-9)
+
+
+def test_meshio_read_back(tmp_path):
+    m = mixquad.mesh(DATA / "box.poly", surface=5)
+    converted = m.to_meshio()
+    path = tmp_path / "box.vtu"
+    converted.write(path)
+    back = meshio.read(path)
+    assert len(back.points) == len(m.points)
+    assert np.array_equal(blocks(back)["quad"], m.quads)
+    assert np.array_equal(np.concatenate(back.cell_data["level"]), m.cell_data["level"])
+
+
+def test_write_follows_the_extension_like_the_command_line(tmp_path):
+    m = mixquad.mesh(DATA / "a.poly", surface=4)
+    m.write(str(tmp_path / "a.vtk"))
+    cli = cli_mesh(tmp_path, DATA / "a.poly", "-s", "4")
+    assert (tmp_path / "a.vtk").read_bytes() == (tmp_path / "cli.vtk").read_bytes()
+    m.write(str(tmp_path / "a.msh"), msh41=True)
+    assert (tmp_path / "a.msh").read_text().startswith("$MeshFormat\n4.1")
+    with pytest.raises(ValueError, match="unknown extension '.xyz'"):
+        m.write(str(tmp_path / "a.xyz"))
+
+
+def bad_inputs():
+    return sorted(p for p in (DATA / "bad").iterdir() if p.suffix != ".md")
+
+
+@pytest.mark.parametrize("path", bad_inputs(), ids=lambda p: p.name)
+def test_every_bad_input_raises_the_command_lines_message(tmp_path, path):
+    flag = "-d" if path.suffix == ".mdl" else "-p"
+    cli = subprocess.run([BIN, flag, str(path), "-s", "4", "-u", str(tmp_path / "x")],
+                         capture_output=True, text=True)
+    assert cli.returncode == 2
+    with pytest.raises(ValueError) as error:
+        mixquad.mesh(str(path), surface=4)
+    assert str(error.value) == cli.stderr.strip()
+
+
+@pytest.mark.parametrize("loops,phrase", [
+    ([[(0, 0), (1, 0)]], "<loops>: loop 1: the ring has 3 points"),
+    ([[(0, 0), (1, 0), (1, 1)], [(5, 5), (6, 5), (6, 5), (5, 6)]], "loop 2: point 2 and point 3 coincide"),
+    ([[(0, 0), (2, 2), (2, 0), (0, 2)]], "the loop through loop 1, point 1 (4 vertices) intersects itself"),
+    ([[(0, 0), (1, 0), (float("nan"), 1)]], "loop 1: point 3 has a coordinate that is not a finite number"),
+])
+def test_bad_arrays_raise_with_the_loop_and_point(loops, phrase):
+    with pytest.raises(ValueError) as error:
+        mixquad.mesh(loops, surface=3)
+    assert phrase in str(error.value)
+
+
+@pytest.mark.parametrize("options,phrase", [
+    ({"surfase": 3}, "unknown option 'surfase'"),
+    ({"vtk": True}, "'vtk' is an output option"),
+    ({"surface": 99}, "-s 99: the level must be between 0 and 20"),
+    ({"kernel": "gmp"}, "--kernel must be epick, epeck or fast, not 'gmp'"),
+    ({"size_at": (0, 0, -1)}, "the size H must be positive"),
+])
+def test_bad_options_raise(options, phrase):
+    with pytest.raises(ValueError) as error:
+        mixquad.mesh(DATA / "a.poly", **options)
+    assert phrase in str(error.value)
+
+
+def test_refinement_options_take_the_command_lines_values(tmp_path):
+    plain = mixquad.mesh(DATA / "a.poly", surface=3)
+    sized = mixquad.mesh(DATA / "a.poly", surface=3, size_at=[(0.5, -0.5, 0.01), (0.3, -0.75, 0.02)], grading=0.3)
+    cli_sized = cli_mesh(tmp_path, DATA / "a.poly", "-s", "3", "--size-at", "0.5,-0.5,0.01",
+                         "--size-at", "0.3,-0.75,0.02", "--grading", "0.3")
+    assert len(sized.quads) > len(plain.quads)
+    assert np.array_equal(sized.points, cli_sized.points[:, :2])
+    region = mixquad.mesh(DATA / "a.poly", surface=3, region=(str(DATA / "refinement" / "a_region.poly"), 6))
+    cli_region = cli_mesh(tmp_path, DATA / "a.poly", "-s", "3", "-r", str(DATA / "refinement" / "a_region.poly"), "6")
+    assert len(region.points) > len(plain.points)
+    assert np.array_equal(region.points, cli_region.points[:, :2])
+
+
+def test_warnings_reach_python():
+    square = lambda lo, hi: [(lo, lo), (hi, lo), (hi, hi), (lo, hi)]
+    # Hole points empty the ring between the second and third loops and the third's inside:
+    # the third loop has no domain on either side and is ignored, with a warning.
+    loops = [square(0, 10), square(1, 3), square(1.5, 2.5)]
+    with pytest.warns(UserWarning, match="has no domain on either side; it is ignored"):
+        m = mixquad.mesh(loops, holes=[(1.2, 1.2), (2, 2)], surface=4)
+    assert len(m.quads) > 0
+
+
+def test_the_gil_is_released_while_meshing():
+    count = [0]
+    stop = threading.Event()
+
+    def spin():
+        while not stop.is_set():
+            count[0] += 1
+
+    worker = threading.Thread(target=spin)
+    worker.start()
+    try:
+        before = count[0]
+        m = mixquad.mesh(DATA / "a.poly", all=7, surface=10)
+        during = count[0] - before
+    finally:
+        stop.set()
+        worker.join()
+    assert len(m.quads) > 8000
+    # Holding the GIL through the call would freeze the worker (a few hundred steps at most).
+    assert during > 10000
+
+
+def test_threads_mesh_side_by_side_alike():
+    reference = mixquad.mesh(DATA / "box.poly", surface=7)
+    results = [None, None]
+
+    def work(k):
+        results[k] = mixquad.mesh(DATA / "box.poly", surface=7)
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for r in results:
+        assert np.array_equal(r.points, reference.points) and np.array_equal(r.quads, reference.quads)

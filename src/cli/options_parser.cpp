@@ -91,7 +91,9 @@ std::string help_text(const po::options_description& d) {
        "examples: mixquad -p data/a.poly -a 2 -s 6 -u a_mesh -v\n"
        "          mixquad -p data/a.poly -c a_mesh.oct -l elements.txt -u a_finer   (re-mesh, listed elements finer)\n\n"
     << d
-    << "\nFile layouts: docs/formats.md. Every output is written to a temporary file and renamed.\n"
+    << "\nLevels: level N has cells no larger than mesher_roi's level N (its roots are 1.01 x the domain's\n"
+       "shorter extent; mixquad's are the largest power of two not above that, so at most twice finer).\n"
+       "\nFile layouts: docs/formats.md. Every output is written to a temporary file and renamed.\n"
        "Exit status: 0 success, 2 bad input or usage, 1 internal error.\n";
   return s.str();
 }

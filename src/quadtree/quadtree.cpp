@@ -31,13 +31,15 @@ Point2 Lattice::center(const Quadrant& q) const {
 Lattice Lattice::covering(double xmin, double ymin, double xmax, double ymax) {
   const double w = xmax - xmin;
   const double h = ymax - ymin;
-  double side = std::max(std::min(w, h), std::max(w, h) / kMaxRootsPerAxis);
-  if (!(side > 0.0)) side = std::max(w, h);
+  const double longer = std::max(w, h);
+  double side = kReferenceRootFactor * std::min(w, h);
+  if (!(side > 0.0)) side = longer;
   int exponent = 0;
   std::frexp(side, &exponent);  // side in [2^(e-1), 2^e)
   Lattice l;
-  l.root_size = std::ldexp(1.0, exponent);
-  if (l.root_size * 0.5 >= side) l.root_size *= 0.5;  // side was a power of two
+  l.root_size = std::ldexp(1.0, exponent - 1);
+  // One root of the axis's budget is kept for the margin the origin snap may add below.
+  while (std::ceil(longer / l.root_size) > kMaxRootsPerAxis - 1) l.root_size *= 2;
   l.roots_x = std::max(1, static_cast<int>(std::ceil(w / l.root_size)));
   l.roots_y = std::max(1, static_cast<int>(std::ceil(h / l.root_size)));
   // Centre the grid, then snap the origin down to a multiple of the lattice unit so every

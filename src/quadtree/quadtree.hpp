@@ -39,6 +39,9 @@ struct Quadrant {
 
 
 
+// mesher_roi's roots are squares of this many times the domain box's shorter extent.
+constexpr double kReferenceRootFactor = 1.01;
+
 // Maps lattice coordinates to the plane.
 struct Lattice {
   double origin_x = 0.0;
@@ -52,9 +55,12 @@ struct Lattice {
   double to_y(std::uint32_t ly) const { return origin_y + ly * unit(); }
   Box box(const Quadrant& q) const;
   Point2 center(const Quadrant& q) const;
-  // Root squares covering the box [xmin,xmax]x[ymin,ymax]: the side is the shorter extent
-  // rounded up to a power of two (so every lattice point is exact in double), as few roots as
-  // that takes along the longer extent, the grid centred on the box.
+  // Root squares covering the box [xmin,xmax]x[ymin,ymax], the grid centred on the box. The
+  // reference program (mesher_roi) has roots of side kReferenceRootFactor x the shorter
+  // extent, and its level L means cells of that side / 2^L. Ours are the largest power of two
+  // not above that side (every lattice point stays an exact double), so that level L never
+  // means coarser cells than the reference's, and at most twice finer; larger only when the
+  // longer extent would need more than kMaxRootsPerAxis - 1 roots.
   static Lattice covering(double xmin, double ymin, double xmax, double ymax);
   // The deepest level whose cells are at least kMinCellUlps ulps of the lattice's largest
   // coordinate wide (0 at least, kMaxLeafLevel at most). Deeper, lattice points stop being

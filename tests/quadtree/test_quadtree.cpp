@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "quadtree/quadtree.hpp"
 
@@ -41,9 +43,32 @@ TEST(Lattice, CoversTheBoxWithPowerOfTwoRoots) {
 }
 
 TEST(Lattice, LongThinBoxesKeepTheRootCountBounded) {
-  const Lattice l = Lattice::covering(0, 0, 1e6, 1e-3);
-  EXPECT_LE(l.roots_x, kMaxRootsPerAxis + 1);
-  EXPECT_EQ(l.roots_y, 1);
+  // Within the bound the .oct reader accepts, with the origin snap's margin root included.
+  for (const double ratio : {200.0, 255.0, 256.0, 1000.0, 1e9}) {
+    SCOPED_TRACE(ratio);
+    const Lattice l = Lattice::covering(0, 0, ratio, 1.0);
+    EXPECT_LE(l.roots_x, kMaxRootsPerAxis);
+    EXPECT_GE(l.origin_x + l.roots_x * l.root_size, ratio);
+    EXPECT_GE(l.origin_y + l.roots_y * l.root_size, 1.0);
+    EXPECT_LE(l.roots_y, 3);
+  }
+}
+
+// mesher_roi's level L has cells of 1.01 x the shorter extent / 2^L: ours are never larger,
+// and never less than half as wide.
+TEST(Lattice, LevelsAreNeverCoarserThanTheReferencesLevels) {
+  for (const double shorter : {1.0, 0.99, 1.0 / 1.01, 1.5, 3.0, 1e-7, 123456.0, 6.4e8}) {
+    for (const double aspect : {1.0, 1.7, 40.0}) {
+      SCOPED_TRACE(std::to_string(shorter) + " x " + std::to_string(aspect));
+      const double xmax = 5.0 + shorter * aspect, ymax = -2.0 + shorter;
+      const double reference_root = kReferenceRootFactor * std::min(xmax - 5.0, ymax + 2.0);
+      const Lattice l = Lattice::covering(5.0, -2.0, xmax, ymax);
+      int e;
+      EXPECT_EQ(std::frexp(l.root_size, &e), 0.5);  // a power of two
+      EXPECT_LE(l.root_size, reference_root);
+      EXPECT_GT(l.root_size, 0.5 * reference_root);
+    }
+  }
 }
 
 TEST(Quadtree, FindLeafLocatesContainingLeaf) {

@@ -56,6 +56,7 @@ add_library(mixquad
   src/io/read_input.cpp
   src/io/refinement_files.cpp
   src/io/atomic_file.cpp
+  src/io/output_file.cpp
   src/io/vtk_writer.cpp
   src/io/svg_writer.cpp
   src/io/mesh_writer.cpp

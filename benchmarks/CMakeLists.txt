@@ -8,3 +8,7 @@ add_executable(mixquad_bench_stages bench_stages.cpp)
 target_link_libraries(mixquad_bench_stages PRIVATE mixquad benchmark::benchmark)
 target_include_directories(mixquad_bench_stages PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(mixquad_bench_stages PRIVATE MIXQUAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Writer throughput in MB/s, every format, ASCII and binary.
+add_executable(mixquad_bench_writers bench_writers.cpp)
+target_link_libraries(mixquad_bench_writers PRIVATE mixquad benchmark::benchmark)
+target_compile_definitions(mixquad_bench_writers PRIVATE MIXQUAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

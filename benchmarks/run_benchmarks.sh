@@ -1,20 +1,35 @@
 #!/usr/bin/env bash
-# Builds the benchmark (Release) and prints one table: elements, elements per second,
-# microseconds and peak heap bytes per element, per input and level.
+# Builds a benchmark (Release) and prints its table (medians of 3 runs).
 #   benchmarks/run_benchmarks.sh [BUILD_DIR] [--benchmark_filter=REGEX]
+#       the pipeline: elements, elements per second, microseconds and peak heap bytes per
+#       element, per input and level
+#   MIXQUAD_BENCH=writers benchmarks/run_benchmarks.sh [BUILD_DIR] [...]
+#       the writers: file size and MB/s per format and encoding, on the pie at -a 10
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build-bench}
 shift || true
+which=${MIXQUAD_BENCH:-pipeline}
+case $which in
+  pipeline) target=mixquad_bench ;;
+  writers) target=mixquad_bench_writers ;;
+  *) echo "run_benchmarks: MIXQUAD_BENCH must be pipeline or writers" >&2; exit 2 ;;
+esac
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DMIXQUAD_BUILD_TESTS=OFF >/dev/null
-cmake --build "$build" -j2 --target mixquad_bench >/dev/null
+cmake --build "$build" -j2 --target "$target" >/dev/null
 json=$(mktemp)
 trap 'rm -f "$json"' EXIT
-"$build/benchmarks/mixquad_bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+"$build/benchmarks/$target" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
   --benchmark_out="$json" --benchmark_out_format=json "$@" >/dev/null
-python3 - "$json" <<'PY'
+python3 - "$json" "$which" <<'PY'
 import json, sys
 rows = [b for b in json.load(open(sys.argv[1]))["benchmarks"] if b.get("aggregate_name") == "median"]
+if sys.argv[2] == "writers":
+    print(f"{'writer':30} {'elements':>10} {'MB':>8} {'MB/s':>8} {'ms':>8}")
+    for b in rows:
+        name = b["run_name"].replace("/real_time", "")
+        print(f"{name:30} {b['elements']:>10.0f} {b['MB']:>8.1f} {b['bytes_per_second'] / 1e6:>8.0f} {b['real_time']:>8.1f}")
+    sys.exit()
 print(f"{'case':34} {'elements':>10} {'Melem/s':>8} {'us/elem':>8} {'bytes/elem':>10} {'ms':>9}")
 for b in rows:
     name = b["run_name"].replace("/real_time", "")

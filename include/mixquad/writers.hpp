@@ -45,10 +45,15 @@ bool format_supports_polygons(MeshFormat format);
 // Whether the format carries the CellQualityData arrays.
 bool format_supports_quality(MeshFormat format);
 
+// How a file holds its data: text, or binary (--binary; legacy VTK and VTU only).
+enum class Encoding { Ascii, Binary };
+bool format_supports_binary(MeshFormat format);
+
 // Writes `mesh` at `path` in `format`. `quality` (may be null) is written by the formats that
-// support it and ignored by the others. Throws std::runtime_error "cannot write PATH: reason".
+// support it and ignored by the others. Throws std::runtime_error "cannot write PATH: reason",
+// and std::invalid_argument for Encoding::Binary in a format without a binary layout.
 void write_mesh(const Mesh& mesh, MeshFormat format, const std::string& path,
-                const CellQualityData* quality = nullptr);
+                const CellQualityData* quality = nullptr, Encoding encoding = Encoding::Ascii);
 
 // Legacy VTK ASCII unstructured grid (VTK_TRIANGLE 5, VTK_QUAD 9, VTK_POLYGON 7), 17 significant
 // digits. With quality: CELL_DATA arrays level (int), type (int: 3 tri, 4 quad, 5 polygon),
@@ -57,6 +62,11 @@ void write_vtk(const Mesh& mesh, const std::string& path, bool with_quality);
 void write_vtk(const Mesh& mesh, const std::string& path, const CellQualityData* quality);
 // VTK XML UnstructuredGrid, ASCII; the quality arrays as CellData.
 void write_vtu(const Mesh& mesh, const std::string& path, const CellQualityData* quality);
+// The same two with binary data: legacy BINARY (big-endian; CELLS and CELL_TYPES as int, the
+// quality arrays as int and double SCALARS) and VTU with raw appended data (little-endian,
+// header_type UInt64: each array is its byte count, then its bytes).
+void write_vtk_binary(const Mesh& mesh, const std::string& path, const CellQualityData* quality);
+void write_vtu_binary(const Mesh& mesh, const std::string& path, const CellQualityData* quality);
 // Gmsh MSH 2.2 ASCII (triangles type 2, quads type 3, tags: physical 1, elementary 1); the
 // quality arrays as one $ElementData section each.
 void write_gmsh22(const Mesh& mesh, const std::string& path, const CellQualityData* quality);

@@ -80,7 +80,9 @@ int run(const mixquad::cli::Request& request, mixquad::RunOutcome& outcome, mixq
       request.quality ? mixquad::compute_cell_quality(result.mesh) : mixquad::CellQualityData{};
   for (const mixquad::MeshFormat format : request.formats) {
     written.push_back(request.output_base + mixquad::format_extension(format));
-    mixquad::write_mesh(result.mesh, format, written.back(), request.quality ? &quality : nullptr);
+    const bool binary = request.binary && mixquad::format_supports_binary(format);
+    mixquad::write_mesh(result.mesh, format, written.back(), request.quality ? &quality : nullptr,
+                        binary ? mixquad::Encoding::Binary : mixquad::Encoding::Ascii);
   }
   if (request.write_svg) {
     written.push_back(request.output_base + ".svg");

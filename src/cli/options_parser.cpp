@@ -40,6 +40,7 @@ po::options_description describe_options() {
       ("medit", po::bool_switch(), "write NAME.mesh (Medit/GMF ASCII: meshio, Gmsh, MMG)")
       ("quality,q", po::bool_switch(),
        "add per-cell level, type, min angle and scaled Jacobian (VTK, VTU and MSH files)")
+      ("binary", po::bool_switch(), "write the .vtk and .vtu files with binary data (smaller, faster; the others stay ASCII)")
       ("svg", po::bool_switch(), "write NAME.svg, a picture of the mesh and the input")
       ("transitions", po::value<std::string>()->value_name("STYLE")->default_value("quad"),
        "transition patterns: 'quad' (quad-rich, through the quadrant centre) or 'reference' (MixedQuadTree's)")
@@ -242,6 +243,7 @@ Request parse_command_line(int argc, const char* const* argv) {
   r.formats = parse_formats(vm);
   if (r.formats.empty() && !r.write_svg) r.formats.push_back(MeshFormat::Vtk);
   r.quality = vm["quality"].as<bool>();
+  r.binary = vm["binary"].as<bool>();
   if (vm["check"].as<bool>() && vm["no-check"].as<bool>()) throw UsageError{"--check and --no-check contradict"};
   r.options.check = !vm["no-check"].as<bool>();
   if (vm.count("report-json")) r.report_json = vm["report-json"].as<std::string>();

@@ -21,6 +21,7 @@ struct Request {
   std::vector<MeshFormat> formats;  // mesh files to write (NAME + the format's extension)
   bool write_svg = false;
   bool quality = false;
+  bool binary = false;      // --binary: VTK and VTU files with binary data
   bool report = false;      // print the quality summary
   std::string report_json;  // --report-json FILE ("" for none)
   bool quiet = false;

@@ -1,9 +1,7 @@
 // GetFEM mesh file writer, in MixedQuadTree's layout (-g, NAME.gmf).
 #include <cstdint>
-#include <iomanip>
-#include <ostream>
 
-#include "atomic_file.hpp"
+#include "output_file.hpp"
 #include "mixquad/writers.hpp"
 
 namespace mixquad {
@@ -11,7 +9,7 @@ namespace {
 
 // GT_QK(2,1) numbers a quad's nodes as a tensor product, (0,0) (1,0) (0,1) (1,1): the
 // counter-clockwise order with its last two nodes swapped.
-void write_convex(const Mesh& mesh, std::size_t c, std::ostream& out) {
+void write_convex(const Mesh& mesh, std::size_t c, detail::OutputFile& out) {
   const std::uint32_t* n = mesh.cell_begin(c);
   out << "CONVEX " << c << "    ";
   if (mesh.cell_type(c) == CellType::Triangle) {
@@ -25,9 +23,7 @@ void write_convex(const Mesh& mesh, std::size_t c, std::ostream& out) {
 
 void write_getfem(const Mesh& mesh, const std::string& path) {
   detail::require_no_polygons(mesh, MeshFormat::GetFem, path);
-  detail::AtomicFile file(path);
-  std::ostream& out = file.stream();
-  out << std::setprecision(17);
+  detail::OutputFile out(path);
   out << "% GETFEM MESH FILE\n% GETFEM VERSION 5.1\n\n\n\n"
       << "BEGIN POINTS LIST\n\nPOINT COUNT " << mesh.num_nodes() << "\n\n";
   for (std::size_t i = 0; i < mesh.num_nodes(); ++i) {
@@ -36,7 +32,7 @@ void write_getfem(const Mesh& mesh, const std::string& path) {
   out << "\nEND POINTS LIST\n\n\n\nBEGIN MESH STRUCTURE DESCRIPTION\n\n";
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) write_convex(mesh, c, out);
   out << "\nEND MESH STRUCTURE DESCRIPTION\n";
-  file.commit();
+  out.commit();
 }
 
 }  // namespace mixquad

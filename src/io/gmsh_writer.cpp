@@ -1,12 +1,10 @@
 // Gmsh MSH ASCII writers, versions 2.2 and 4.1. Node tags are node index + 1 and element tags
 // cell index + 1 in both, so $ElementData rows name the same cells in either version.
 #include <algorithm>
-#include <iomanip>
 #include <numeric>
-#include <ostream>
 #include <vector>
 
-#include "atomic_file.hpp"
+#include "output_file.hpp"
 #include "mixquad/writers.hpp"
 
 namespace mixquad {
@@ -19,16 +17,15 @@ constexpr int kPhysicalTag = 1;
 // Gmsh element types: 2 is the 3-node triangle, 3 the 4-node quadrangle.
 int gmsh_element_type(CellType type) { return type == CellType::Triangle ? 2 : 3; }
 
-void write_header(std::ostream& out, const char* version) {
-  out << std::setprecision(17);
+void write_header(detail::OutputFile& out, const char* version) {
   out << "$MeshFormat\n" << version << " 0 8\n$EndMeshFormat\n";
 }
 
-void write_coordinates(const Mesh& mesh, std::size_t i, std::ostream& out) {
+void write_coordinates(const Mesh& mesh, std::size_t i, detail::OutputFile& out) {
   out << mesh.xy[2 * i] << ' ' << mesh.xy[2 * i + 1] << " 0\n";
 }
 
-void write_element_nodes(const Mesh& mesh, std::size_t c, std::ostream& out) {
+void write_element_nodes(const Mesh& mesh, std::size_t c, detail::OutputFile& out) {
   for (std::size_t k = 0; k < mesh.cell_size(c); ++k) out << ' ' << mesh.cell_begin(c)[k] + 1;
   out << '\n';
 }
@@ -37,7 +34,7 @@ void write_element_nodes(const Mesh& mesh, std::size_t c, std::ostream& out) {
 // of `order` (cell indices). Gmsh matches rows to elements by tag, but meshio by position, so
 // `order` is the order of the $Elements section.
 template <class Value>
-void write_element_data(std::ostream& out, const char* name, const std::vector<Value>& values,
+void write_element_data(detail::OutputFile& out, const char* name, const std::vector<Value>& values,
                         const std::vector<std::size_t>& order) {
   out << "$ElementData\n1\n\"" << name << "\"\n1\n0\n3\n0\n1\n" << order.size() << '\n';
   for (std::size_t c : order) out << c + 1 << ' ' << values[c] << '\n';
@@ -45,7 +42,7 @@ void write_element_data(std::ostream& out, const char* name, const std::vector<V
 }
 
 void write_quality(const CellQualityData& q, const std::vector<std::size_t>& order,
-                   std::ostream& out) {
+                   detail::OutputFile& out) {
   write_element_data(out, "level", q.level, order);
   write_element_data(out, "type", q.type, order);
   write_element_data(out, "min_angle", q.min_angle, order);
@@ -60,7 +57,7 @@ std::vector<std::size_t> cells_of_type(const Mesh& mesh, CellType type) {
   return cells;
 }
 
-void write_entities(const Mesh& mesh, std::ostream& out) {
+void write_entities(const Mesh& mesh, detail::OutputFile& out) {
   double lo[2] = {0.0, 0.0}, hi[2] = {0.0, 0.0};
   if (mesh.num_nodes() > 0) {
     for (int d = 0; d < 2; ++d) lo[d] = hi[d] = mesh.xy[d];
@@ -77,7 +74,7 @@ void write_entities(const Mesh& mesh, std::ostream& out) {
 }
 
 // One block on the surface: all node tags, then all coordinates.
-void write_nodes41(const Mesh& mesh, std::ostream& out) {
+void write_nodes41(const Mesh& mesh, detail::OutputFile& out) {
   const std::size_t n = mesh.num_nodes();
   out << "$Nodes\n";
   if (n == 0) {
@@ -92,7 +89,7 @@ void write_nodes41(const Mesh& mesh, std::ostream& out) {
 
 // One block per element type present (a block holds one type), triangles first; returns the
 // cells in the order written.
-std::vector<std::size_t> write_elements41(const Mesh& mesh, std::ostream& out) {
+std::vector<std::size_t> write_elements41(const Mesh& mesh, detail::OutputFile& out) {
   std::vector<std::vector<std::size_t>> blocks;
   for (CellType type : {CellType::Triangle, CellType::Quad}) {
     std::vector<std::size_t> cells = cells_of_type(mesh, type);
@@ -119,8 +116,7 @@ std::vector<std::size_t> write_elements41(const Mesh& mesh, std::ostream& out) {
 void write_gmsh22(const Mesh& mesh, const std::string& path, const CellQualityData* quality) {
   detail::require_no_polygons(mesh, MeshFormat::Gmsh22, path);
   detail::require_matching_quality(mesh, quality, path);
-  detail::AtomicFile file(path);
-  std::ostream& out = file.stream();
+  detail::OutputFile out(path);
   write_header(out, "2.2");
   out << "$Nodes\n" << mesh.num_nodes() << '\n';
   for (std::size_t i = 0; i < mesh.num_nodes(); ++i) {
@@ -140,20 +136,19 @@ void write_gmsh22(const Mesh& mesh, const std::string& path, const CellQualityDa
     std::iota(order.begin(), order.end(), std::size_t{0});
     write_quality(*quality, order, out);
   }
-  file.commit();
+  out.commit();
 }
 
 void write_gmsh41(const Mesh& mesh, const std::string& path, const CellQualityData* quality) {
   detail::require_no_polygons(mesh, MeshFormat::Gmsh41, path);
   detail::require_matching_quality(mesh, quality, path);
-  detail::AtomicFile file(path);
-  std::ostream& out = file.stream();
+  detail::OutputFile out(path);
   write_header(out, "4.1");
   write_entities(mesh, out);
   write_nodes41(mesh, out);
   const std::vector<std::size_t> order = write_elements41(mesh, out);
   if (quality) write_quality(*quality, order, out);
-  file.commit();
+  out.commit();
 }
 
 }  // namespace mixquad

@@ -1,8 +1,6 @@
 // M3D writer, in MixedQuadTree's 2D layout (-m).
-#include <iomanip>
-#include <ostream>
 
-#include "atomic_file.hpp"
+#include "output_file.hpp"
 #include "mixquad/writers.hpp"
 
 namespace mixquad {
@@ -12,9 +10,7 @@ namespace mixquad {
 // 2D triangle is not taken for M3D's tetrahedron T.
 void write_m3d(const Mesh& mesh, const std::string& path) {
   detail::require_no_polygons(mesh, MeshFormat::M3d, path);
-  detail::AtomicFile file(path);
-  std::ostream& out = file.stream();
-  out << std::setprecision(17);
+  detail::OutputFile out(path);
   out << "[Nodes, ARRAY1<STRING>]\n" << mesh.num_nodes() << "\n\n";
   for (std::size_t i = 0; i < mesh.num_nodes(); ++i) {
     out << "1 " << mesh.xy[2 * i] << ' ' << mesh.xy[2 * i + 1] << " 0\n";
@@ -25,7 +21,7 @@ void write_m3d(const Mesh& mesh, const std::string& path) {
     for (std::size_t k = 0; k < mesh.cell_size(c); ++k) out << ' ' << mesh.cell_begin(c)[k];
     out << " 1000.0 0.45 1.0\n";
   }
-  file.commit();
+  out.commit();
 }
 
 }  // namespace mixquad

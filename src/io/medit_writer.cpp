@@ -1,8 +1,6 @@
 // Medit / Gamma Mesh Format ASCII writer (.mesh).
-#include <iomanip>
-#include <ostream>
 
-#include "atomic_file.hpp"
+#include "output_file.hpp"
 #include "mixquad/writers.hpp"
 
 namespace mixquad {
@@ -10,7 +8,7 @@ namespace {
 
 // One section per element type, omitted when empty: each line lists the 1-based nodes, then
 // the element's reference, here its quadtree level.
-void write_section(const Mesh& mesh, CellType type, const char* keyword, std::ostream& out) {
+void write_section(const Mesh& mesh, CellType type, const char* keyword, detail::OutputFile& out) {
   std::size_t count = 0;
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) count += mesh.cell_type(c) == type;
   if (count == 0) return;
@@ -27,9 +25,7 @@ void write_section(const Mesh& mesh, CellType type, const char* keyword, std::os
 // MeshVersionFormatted 2: coordinates are doubles. Vertices carry reference 0.
 void write_medit(const Mesh& mesh, const std::string& path) {
   detail::require_no_polygons(mesh, MeshFormat::Medit, path);
-  detail::AtomicFile file(path);
-  std::ostream& out = file.stream();
-  out << std::setprecision(17);
+  detail::OutputFile out(path);
   out << "MeshVersionFormatted 2\nDimension\n2\nVertices\n" << mesh.num_nodes() << '\n';
   for (std::size_t i = 0; i < mesh.num_nodes(); ++i) {
     out << mesh.xy[2 * i] << ' ' << mesh.xy[2 * i + 1] << " 0\n";
@@ -37,7 +33,7 @@ void write_medit(const Mesh& mesh, const std::string& path) {
   write_section(mesh, CellType::Triangle, "Triangles", out);
   write_section(mesh, CellType::Quad, "Quadrilaterals", out);
   out << "End\n";
-  file.commit();
+  out.commit();
 }
 
 }  // namespace mixquad

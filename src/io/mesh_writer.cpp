@@ -63,11 +63,16 @@ bool format_supports_quality(MeshFormat format) {
          format == MeshFormat::Gmsh41;
 }
 
+bool format_supports_binary(MeshFormat format) { return format == MeshFormat::Vtk || format == MeshFormat::Vtu; }
+
 void write_mesh(const Mesh& mesh, MeshFormat format, const std::string& path,
-                const CellQualityData* quality) {
+                const CellQualityData* quality, Encoding encoding) {
+  const bool binary = encoding == Encoding::Binary;
+  if (binary && !format_supports_binary(format))
+    throw std::invalid_argument("cannot write " + path + ": the " + format_name(format) + " writer has no binary layout");
   switch (format) {
-    case MeshFormat::Vtk: return write_vtk(mesh, path, quality);
-    case MeshFormat::Vtu: return write_vtu(mesh, path, quality);
+    case MeshFormat::Vtk: return binary ? write_vtk_binary(mesh, path, quality) : write_vtk(mesh, path, quality);
+    case MeshFormat::Vtu: return binary ? write_vtu_binary(mesh, path, quality) : write_vtu(mesh, path, quality);
     case MeshFormat::Gmsh22: return write_gmsh22(mesh, path, quality);
     case MeshFormat::Gmsh41: return write_gmsh41(mesh, path, quality);
     case MeshFormat::Off: return write_off(mesh, path);

@@ -1,8 +1,6 @@
 // OFF writer, in MixedQuadTree's layout (-o).
-#include <iomanip>
-#include <ostream>
 
-#include "atomic_file.hpp"
+#include "output_file.hpp"
 #include "mixquad/writers.hpp"
 
 namespace mixquad {
@@ -11,9 +9,7 @@ namespace mixquad {
 // tokens accept it). Triangles carry the RGB face colour 0 1 0 (green) the reference gives
 // them, quads and polygons none: a viewer then tells the element types apart.
 void write_off(const Mesh& mesh, const std::string& path) {
-  detail::AtomicFile file(path);
-  std::ostream& out = file.stream();
-  out << std::setprecision(17);
+  detail::OutputFile out(path);
   out << "OFF " << mesh.num_nodes() << ' ' << mesh.num_cells() << " 0\n\n";
   for (std::size_t i = 0; i < mesh.num_nodes(); ++i) {
     out << mesh.xy[2 * i] << ' ' << mesh.xy[2 * i + 1] << " 0\n";
@@ -24,7 +20,7 @@ void write_off(const Mesh& mesh, const std::string& path) {
     for (std::size_t k = 0; k < mesh.cell_size(c); ++k) out << ' ' << mesh.cell_begin(c)[k];
     out << (mesh.cell_type(c) == CellType::Triangle ? " 0 1 0\n" : "\n");
   }
-  file.commit();
+  out.commit();
 }
 
 }  // namespace mixquad

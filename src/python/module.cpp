@@ -25,7 +25,7 @@ namespace {
 // What the command line writes or prints: here the mesh is returned instead.
 const std::set<std::string> kOutputOptions = {"poly",  "mdl",    "output", "vtk",    "gmsh",        "off",
                                               "m3d",   "mvm",    "getfem", "vtu",    "msh41",       "medit",
-                                              "quality", "svg",  "report", "report-json", "quiet", "no-oct",
+                                              "quality", "binary", "svg",  "report", "report-json", "quiet", "no-oct",
                                               "help",  "version"};
 
 // A number as the command line would spell it, exactly (17 significant digits for doubles).
@@ -190,8 +190,9 @@ class PyMesh {
   }
 
   // Writes the mesh; the format follows the extension as on the command line (.msh is MSH 2.2
-  // unless msh41). quality adds the per-cell arrays where the format holds them.
-  void write(const std::string& path, bool quality, bool msh41) const {
+  // unless msh41). quality adds the per-cell arrays where the format holds them; binary is for
+  // .vtk and .vtu.
+  void write(const std::string& path, bool quality, bool msh41, bool binary) const {
     const std::size_t dot = path.find_last_of('.');
     const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
     if (ext == ".svg") return mixquad::write_svg(mesh(), &input_, path);
@@ -199,7 +200,8 @@ class PyMesh {
       if (mixquad::format_extension(format) != ext) continue;
       if (ext == ".msh" && (format == mixquad::MeshFormat::Gmsh41) != msh41) continue;
       py::gil_scoped_release unlocked;
-      return mixquad::write_mesh(mesh(), format, path, quality ? &quality_ : nullptr);
+      return mixquad::write_mesh(mesh(), format, path, quality ? &quality_ : nullptr,
+                                 binary ? mixquad::Encoding::Binary : mixquad::Encoding::Ascii);
     }
     throw py::value_error("Mesh.write: unknown extension '" + ext +
                           "' (.vtk, .vtu, .msh, .off, .m3d, .mvm, .gmf, .mesh or .svg)");
@@ -304,6 +306,7 @@ PYBIND11_MODULE(mixquad, m) {
       .def_property_readonly("stats", &PyMesh::stats, "counts, seconds per stage and warnings of the run")
       .def("to_meshio", &PyMesh::to_meshio, "the mesh as a meshio.Mesh (needs meshio)")
       .def("write", &PyMesh::write, py::arg("path"), py::arg("quality") = false, py::arg("msh41") = false,
+           py::arg("binary") = false,
            "write the mesh; the format follows the extension, as on the command line")
       .def("__repr__", [](const PyMesh& p) {
         return "<mixquad.Mesh: " + std::to_string(p.mesh().num_nodes()) + " nodes, " +

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -557,3 +558,74 @@ TEST_F(Writers, MeshioReadsTheFiles) {
   // and the script does fail on a wrong count
   EXPECT_NE(std::system((run + "--cells 3 " + path("mesh.mesh") + " 2>/dev/null").c_str()), 0);
 }
+
+namespace {
+
+// The value whose big-endian bytes start `bytes` (legacy VTK's binary order).
+template <class T>
+T big_endian_at(const std::string& bytes, std::size_t at) {
+  unsigned char reversed[sizeof(T)];
+  for (std::size_t k = 0; k < sizeof(T); ++k) reversed[k] = static_cast<unsigned char>(bytes.at(at + sizeof(T) - 1 - k));
+  T value;
+  std::memcpy(&value, reversed, sizeof(T));
+  return value;
+}
+
+TEST_F(Writers, BinaryLegacyVtkIsBigEndianWithTheAsciiLayout) {
+  const mixquad::Mesh mesh = two_cells();
+  const mixquad::CellQualityData q = mixquad::compute_cell_quality(mesh);
+  mixquad::write_mesh(mesh, mixquad::MeshFormat::Vtk, path("b.vtk"), &q, mixquad::Encoding::Binary);
+  const std::string text = slurp(path("b.vtk"));
+  const std::string head = "# vtk DataFile Version 3.0\nmixquad mesh\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 5 double\n";
+  ASSERT_EQ(text.rfind(head, 0), 0u);
+  for (std::size_t i = 0; i < mesh.num_nodes(); ++i) {
+    EXPECT_EQ(big_endian_at<double>(text, head.size() + 24 * i), mesh.xy[2 * i]);
+    EXPECT_EQ(big_endian_at<double>(text, head.size() + 24 * i + 8), mesh.xy[2 * i + 1]);
+    EXPECT_EQ(big_endian_at<double>(text, head.size() + 24 * i + 16), 0.0);
+  }
+  const std::string cells = "\nCELLS 2 9\n";
+  const std::size_t at = head.size() + 5 * 24;
+  ASSERT_EQ(text.substr(at, cells.size()), cells);
+  const std::int32_t expected[] = {4, 0, 1, 2, 3, 3, 1, 4, 2};
+  for (std::size_t k = 0; k < 9; ++k) EXPECT_EQ(big_endian_at<std::int32_t>(text, at + cells.size() + 4 * k), expected[k]);
+  const std::size_t types = text.find("CELL_TYPES 2\n");
+  ASSERT_NE(types, std::string::npos);
+  EXPECT_EQ(big_endian_at<std::int32_t>(text, types + 13), 9);
+  EXPECT_EQ(big_endian_at<std::int32_t>(text, types + 17), 5);
+  const std::size_t angle = text.find("SCALARS min_angle double 1\nLOOKUP_TABLE default\n");
+  ASSERT_NE(angle, std::string::npos);
+  EXPECT_EQ(big_endian_at<double>(text, angle + 48), q.min_angle[0]);
+  EXPECT_EQ(big_endian_at<double>(text, angle + 56), q.min_angle[1]);
+}
+
+TEST_F(Writers, BinaryVtuDeclaresEveryAppendedBlockAtItsOffset) {
+  const mixquad::Mesh mesh = two_cells();
+  mixquad::write_mesh(mesh, mixquad::MeshFormat::Vtu, path("b.vtu"), nullptr, mixquad::Encoding::Binary);
+  const std::string text = slurp(path("b.vtu"));
+  const std::size_t data = text.find("<AppendedData encoding=\"raw\">\n   _");
+  ASSERT_NE(data, std::string::npos);
+  const std::size_t base = data + std::string("<AppendedData encoding=\"raw\">\n   _").size();
+  // Walk the blocks: each declared offset is where a UInt64 size and that many bytes begin.
+  std::size_t next = 0;
+  const std::pair<const char*, std::uint64_t> blocks[] = {
+      {"NumberOfComponents=\"3\" format=\"appended\" offset=\"", 5 * 3 * 8},
+      {"Name=\"connectivity\" format=\"appended\" offset=\"", 7 * 8},
+      {"Name=\"offsets\" format=\"appended\" offset=\"", 2 * 8},
+      {"Name=\"types\" format=\"appended\" offset=\"", 2}};
+  for (const auto& [declaration, size] : blocks) {
+    const std::size_t at = text.find(declaration);
+    ASSERT_NE(at, std::string::npos) << declaration;
+    EXPECT_EQ(std::stoull(text.substr(at + std::strlen(declaration))), next);
+    std::uint64_t stored = 0;
+    std::memcpy(&stored, text.data() + base + next, sizeof stored);
+    EXPECT_EQ(stored, size);
+    next += sizeof stored + size;
+  }
+  EXPECT_EQ(text.substr(base + next), "\n  </AppendedData>\n</VTKFile>\n");
+  EXPECT_EQ(static_cast<unsigned char>(text[base + next - 2]), 9u);  // the quad's VTK type
+  EXPECT_EQ(static_cast<unsigned char>(text[base + next - 1]), 5u);  // the triangle's
+  EXPECT_THROW(mixquad::write_mesh(mesh, mixquad::MeshFormat::Off, path("b.off"), nullptr, mixquad::Encoding::Binary),
+               std::invalid_argument);
+}
+
+}  // namespace

@@ -205,3 +205,22 @@ def test_threads_mesh_side_by_side_alike():
         t.join()
     for r in results:
         assert np.array_equal(r.points, reference.points) and np.array_equal(r.quads, reference.quads)
+
+
+@pytest.mark.parametrize("ext", ["vtk", "vtu"])
+def test_binary_vtk_files_hold_what_the_ascii_ones_hold(tmp_path, ext):
+    m = mixquad.mesh(DATA / "a.poly", surface=6)
+    m.write(str(tmp_path / f"ascii.{ext}"), quality=True)
+    m.write(str(tmp_path / f"binary.{ext}"), quality=True, binary=True)
+    subprocess.run([BIN, "-p", str(DATA / "a.poly"), "-s", "6", "-u", str(tmp_path / "cli"), "--vtk", "--vtu",
+                    "-q", "--binary", "--quiet"], check=True)
+    assert (tmp_path / f"cli.{ext}").read_bytes() == (tmp_path / f"binary.{ext}").read_bytes()
+    ascii_mesh, binary_mesh = meshio.read(tmp_path / f"ascii.{ext}"), meshio.read(tmp_path / f"binary.{ext}")
+    assert np.array_equal(ascii_mesh.points, binary_mesh.points)
+    for a, b in zip(ascii_mesh.cells, binary_mesh.cells):
+        assert a.type == b.type and np.array_equal(a.data, b.data)
+    assert set(binary_mesh.cell_data) == {"level", "type", "min_angle", "scaled_jacobian"}
+    for name, blocks_ in ascii_mesh.cell_data.items():
+        assert all(np.array_equal(a, b) for a, b in zip(blocks_, binary_mesh.cell_data[name]))
+    with pytest.raises(ValueError, match="has no binary layout"):
+        m.write(str(tmp_path / "x.msh"), binary=True)

@@ -117,7 +117,8 @@ set_target_properties(mixquad_cli_options PROPERTIES POSITION_INDEPENDENT_CODE O
 
 add_executable(mixquad_cli src/cli/main.cpp)
 set_target_properties(mixquad_cli PROPERTIES OUTPUT_NAME mixquad)
-target_link_libraries(mixquad_cli PRIVATE mixquad_cli_options)
+find_package(Threads REQUIRED)
+target_link_libraries(mixquad_cli PRIVATE mixquad_cli_options Threads::Threads)
 target_compile_options(mixquad_cli PRIVATE -Wall -Wextra)
 
 # The Python module (import mixquad), built for the system interpreter where pybind11 is found.

@@ -1,5 +1,6 @@
 // Whole-pipeline throughput: elements per second and peak heap bytes per element, for -a and
-// -s runs on a glyph, a country outline and a large synthetic case.
+// -s runs on a glyph, a country outline and a large synthetic case, and -a on the pie up to
+// about a million elements; with the checker's share of each run.
 //   mixquad_bench [--benchmark_filter=...]      (see benchmarks/run_benchmarks.sh)
 #include <benchmark/benchmark.h>
 
@@ -46,16 +47,23 @@ void run_mesher(benchmark::State& state, const std::string& file, bool all) {
   }
   const mixquad::Domain domain = mixquad::Domain::from_file(file, options);
   std::size_t cells = 0, peak = 0;
+  double check_share = 0;
   for (auto _ : state) {
     const std::size_t base = g_current.load();
     g_peak = base;
     mixquad::MeshResult r = mixquad::generate_mesh(domain, options);
     cells = r.mesh.num_cells();
     peak = g_peak.load() - base;
+    double check = 0;
+    for (const mixquad::StageTime& t : r.stats.stages)
+      if (t.stage == "check") check += t.seconds;
+    check_share = check / r.stats.total_seconds();
     benchmark::DoNotOptimize(r);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * cells));
   state.counters["elements"] = static_cast<double>(cells);
+  // The checker's part of the run (issue 11 asks under 10 % at a million elements).
+  state.counters["check_share"] = check_share;
   state.counters["bytes_per_element"] = cells ? static_cast<double>(peak) / static_cast<double>(cells) : 0.0;
 }
 
@@ -72,6 +80,7 @@ void register_cases() {
       {"switzerland/all", "geo_switzerland_50m.poly", true, {6, 8, 10}},
       {"switzerland/surface", "geo_switzerland_50m.poly", false, {6, 8, 10}},
       {"noisy_circle_100k/surface", "syn_noisy_circle_100k.poly", false, {6, 8, 9}},
+      {"pie/all", "classic_pie_mixedquadtree.poly", true, {6, 8, 10}},
   };
   for (const Case& c : cases) {
     const std::string file = input_path(c.file);

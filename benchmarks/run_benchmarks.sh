@@ -2,7 +2,7 @@
 # Builds a benchmark (Release) and prints its table (medians of 3 runs).
 #   benchmarks/run_benchmarks.sh [BUILD_DIR] [--benchmark_filter=REGEX]
 #       the pipeline: elements, elements per second, microseconds and peak heap bytes per
-#       element, per input and level
+#       element, and the checker's share of the time, per input and level
 #   MIXQUAD_BENCH=writers benchmarks/run_benchmarks.sh [BUILD_DIR] [...]
 #       the writers: file size and MB/s per format and encoding, on the pie at -a 10
 set -eu
@@ -30,9 +30,10 @@ if sys.argv[2] == "writers":
         name = b["run_name"].replace("/real_time", "")
         print(f"{name:30} {b['elements']:>10.0f} {b['MB']:>8.1f} {b['bytes_per_second'] / 1e6:>8.0f} {b['real_time']:>8.1f}")
     sys.exit()
-print(f"{'case':34} {'elements':>10} {'Melem/s':>8} {'us/elem':>8} {'bytes/elem':>10} {'ms':>9}")
+print(f"{'case':34} {'elements':>10} {'Melem/s':>8} {'us/elem':>8} {'bytes/elem':>10} {'ms':>9} {'check':>6}")
 for b in rows:
     name = b["run_name"].replace("/real_time", "")
     print(f"{name:34} {b['elements']:>10.0f} {b['items_per_second'] / 1e6:>8.2f} "
-          f"{1e6 / b['items_per_second']:>8.3f} {b['bytes_per_element']:>10.0f} {b['real_time']:>9.2f}")
+          f"{1e6 / b['items_per_second']:>8.3f} {b['bytes_per_element']:>10.0f} {b['real_time']:>9.2f} "
+          f"{100 * b['check_share']:>5.1f}%")
 PY

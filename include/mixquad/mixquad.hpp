@@ -52,6 +52,7 @@ class Domain {
 struct StageTime {
   std::string stage;
   double seconds = 0.0;
+  std::size_t peak_rss_bytes = 0;  // the process's peak resident memory when the stage ended
 };
 
 // One kind of geometric decision in one stage, checked by --verify-predicates.
@@ -83,6 +84,9 @@ struct MeshResult {
 // finished mesh fails the checker (never returned: with Options::check on, every mesh this
 // returns passed check_fitted_mesh).
 MeshResult generate_mesh(const Domain& domain, const Options& options);
+
+// The process's peak resident memory so far (getrusage), in bytes.
+std::size_t peak_rss_bytes();
 
 const char* version();
 

@@ -112,6 +112,9 @@ struct Options {
   // fit_boundary is off) and throw InvalidMeshError instead of returning one that fails.
   // Off (--no-check) only to inspect a failing mesh.
   bool check = true;
+  // Called as each stage begins, with its name ("refine", "fit boundary", ...), from the thread
+  // that meshes: the CLI's progress line. Empty: nothing is called.
+  std::function<void(const char* stage)> progress;
   // Test hook: called on the finished mesh just before the check, so that tests can break a
   // mesh on purpose and see it refused. Empty in every real run.
   std::function<void(Mesh&)> before_check;

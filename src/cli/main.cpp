@@ -3,12 +3,16 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <mutex>
 #include <string>
+#include <thread>
 
 #include "cli/options_parser.hpp"
 #include "mixquad/mixquad.hpp"
@@ -40,6 +44,15 @@ void print_summary(const mixquad::cli::Request& request, const mixquad::Domain& 
   for (const std::string& f : written) std::printf("  wrote     %s\n", f.c_str());
 }
 
+// The --stats table: per stage its seconds and the process's peak memory when it ended.
+void print_stage_stats(const mixquad::MeshStats& s, double read_seconds) {
+  std::printf("  %-14s %10s %14s\n", "stage", "seconds", "peak RSS (MB)");
+  std::printf("  %-14s %10.3f %14s\n", "read+validate", read_seconds, "");
+  for (const mixquad::StageTime& t : s.stages)
+    std::printf("  %-14s %10.3f %14.1f\n", t.stage.c_str(), t.seconds, t.peak_rss_bytes / 1e6);
+  std::printf("  %-14s %10.3f %14.1f\n", "total", read_seconds + s.total_seconds(), mixquad::peak_rss_bytes() / 1e6);
+}
+
 // The --verify-predicates table: per stage and kind of decision, calls and disagreements.
 void print_predicate_checks(const mixquad::MeshStats& s) {
   std::size_t calls = 0, disagreements = 0;
@@ -49,6 +62,51 @@ void print_predicate_checks(const mixquad::MeshStats& s) {
   for (const mixquad::PredicateCheck& c : s.predicate_checks)
     std::printf("  %-14s %-26s %12zu %10zu\n", c.stage.c_str(), c.query.c_str(), c.calls, c.disagreements);
 }
+
+// The progress line: on a terminal, once a run has taken 2 s, stderr shows the stage it is in,
+// rewritten in place four times a second, and is cleared when meshing ends.
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool enabled) {
+    if (enabled) thread_ = std::thread([this] { show(); });
+  }
+  ~ProgressLine() {
+    if (!thread_.joinable()) return;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_one();
+    thread_.join();
+  }
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
+  void stage(const char* name) { stage_.store(name); }  // names are string literals
+
+ private:
+  void show() {
+    static const char* const kStages[] = {"root grid", "refine", "balance", "conform", "fit boundary", "smooth", "check"};
+    const auto start = std::chrono::steady_clock::now();
+    bool shown = false;
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!wake_.wait_for(lock, std::chrono::milliseconds(250), [this] { return done_; })) {
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (seconds < 2.0) continue;
+      const char* name = stage_.load();
+      const auto at = std::find_if(std::begin(kStages), std::end(kStages), [&](const char* s) { return std::string(s) == name; });
+      std::fprintf(stderr, "\rmixquad: %s (stage %d of 7), %.0f s\033[K", name,
+                   static_cast<int>(at - std::begin(kStages)) + 1, seconds);
+      shown = true;
+    }
+    if (shown) std::fputs("\r\033[K", stderr);
+  }
+
+  std::atomic<const char*> stage_{"root grid"};
+  std::thread thread_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool done_ = false;
+};
 
 // The test hook MIXQUAD_TEST_BREAK_MESH=1 runs this on the finished mesh before its check, so
 // the tests can see that a mesh the checker rejects is never written.
@@ -71,7 +129,12 @@ int run(const mixquad::cli::Request& request, mixquad::RunOutcome& outcome, mixq
 
   mixquad::Options options = mixquad::cli::load_meshing_options(request);
   if (std::getenv("MIXQUAD_TEST_BREAK_MESH")) options.before_check = reverse_first_cell;
-  result = mixquad::generate_mesh(domain, options);
+  {
+    ProgressLine progress(!request.quiet && isatty(STDERR_FILENO));
+    options.progress = [&progress](const char* stage) { progress.stage(stage); };
+    result = mixquad::generate_mesh(domain, options);
+    options.progress = nullptr;
+  }
   for (const std::string& w : result.stats.warnings) std::cerr << "mixquad: warning: " << request.input << ": " << w << "\n";
   outcome.result = &result;
   if (options.check) outcome.check = result.stats.check;
@@ -93,6 +156,7 @@ int run(const mixquad::cli::Request& request, mixquad::RunOutcome& outcome, mixq
     mixquad::write_quadtree_file(result.quadtree, written.back());
   }
   if (!request.quiet) print_summary(request, domain, result, read_seconds, written);
+  if (request.stats) print_stage_stats(result.stats, read_seconds);
   if (options.verify_predicates) print_predicate_checks(result.stats);
   if (request.report) std::fputs(mixquad::format_quality_report(mixquad::quality_report(result.mesh)).c_str(), stdout);
   return 0;

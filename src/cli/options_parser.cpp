@@ -57,6 +57,7 @@ po::options_description describe_options() {
       ("report-json", po::value<std::string>()->value_name("FILE"),
        "write the checker's findings, the quality summary and the stage times to FILE as JSON")
       ("report", po::bool_switch(), "print the quality summary: angles, scaled Jacobians, histograms")
+      ("stats", po::bool_switch(), "print the seconds and the peak resident memory of every stage")
       ("verify-predicates", po::bool_switch(),
        "decide every geometric query with the kernel and with exact arithmetic; report disagreements per stage")
       ("quiet", po::bool_switch(), "print nothing but warnings and errors")
@@ -248,6 +249,7 @@ Request parse_command_line(int argc, const char* const* argv) {
   r.options.check = !vm["no-check"].as<bool>();
   if (vm.count("report-json")) r.report_json = vm["report-json"].as<std::string>();
   r.report = vm["report"].as<bool>();
+  r.stats = vm["stats"].as<bool>();
   r.quiet = vm["quiet"].as<bool>();
   parse_refinement(vm, r);
   const std::string max_elements = vm["max-elements"].as<std::string>();

@@ -23,6 +23,7 @@ struct Request {
   bool quality = false;
   bool binary = false;      // --binary: VTK and VTU files with binary data
   bool report = false;      // print the quality summary
+  bool stats = false;       // print seconds and peak memory per stage
   std::string report_json;  // --report-json FILE ("" for none)
   bool quiet = false;
   bool write_oct = true;    // NAME.oct, unless --no-oct

@@ -1,8 +1,11 @@
 // The meshing pipeline: each stage is a function of the previous stage's data.
 //
 //   Domain -> root grid -> refine -> balance -> conform -> fit boundary -> Mesh
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -31,19 +34,30 @@ double MeshStats::total_seconds() const {
 
 const char* version() { return "0.1.0"; }
 
+std::size_t peak_rss_bytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<std::size_t>(usage.ru_maxrss) * 1024;  // Linux reports kilobytes
+}
+
 namespace {
 
 class StageClock {
  public:
-  explicit StageClock(std::vector<StageTime>& out) : out_(out), start_(std::chrono::steady_clock::now()) {}
+  StageClock(std::vector<StageTime>& out, const std::function<void(const char*)>& progress)
+      : out_(out), progress_(progress), start_(std::chrono::steady_clock::now()) {}
+  void begin(const char* stage) const {
+    if (progress_) progress_(stage);
+  }
   void lap(const char* stage) {
     const auto now = std::chrono::steady_clock::now();
-    out_.push_back(StageTime{stage, std::chrono::duration<double>(now - start_).count()});
+    out_.push_back(StageTime{stage, std::chrono::duration<double>(now - start_).count(), peak_rss_bytes()});
     start_ = now;
   }
 
  private:
   std::vector<StageTime>& out_;
+  const std::function<void(const char*)>& progress_;
   std::chrono::steady_clock::time_point start_;
 };
 
@@ -150,11 +164,12 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   check_level("-s", options.surface_level);
   const std::unique_ptr<VerifyingGeometry> verifier = options.verify_predicates ? make_verifier(domain, options) : nullptr;
   const Geometry& geometry = verifier ? *verifier : domain.geometry();
+  MeshResult result;
+  StageClock clock(result.stats.stages, options.progress);
   auto enter = [&](const char* stage) {
     if (verifier) verifier->enter_stage(stage);
+    clock.begin(stage);
   };
-  MeshResult result;
-  StageClock clock(result.stats.stages);
   enter("root grid");
 
   Quadtree tree = options.start_from ? tree_from_snapshot(*options.start_from, geometry) : make_root_grid(geometry);
@@ -181,6 +196,7 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   clock.lap("balance");
   check_invariant([&] { return std::is_sorted(tree.keys.begin(), tree.keys.end()) && is_balanced(tree); }, "balance",
                   "leaves sorted and 2:1 balanced");
+  clock.begin("conform");
   ConformingMesh conforming = conform(tree, options.transitions);
   clock.lap("conform");
   check_invariant([&] { return check_mesh(conforming.mesh).valid(); }, "conform", "a valid conforming mesh");
@@ -190,6 +206,7 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
     FittedMesh fitted = fit_boundary(conforming, tree, geometry, band);
     clock.lap("fit boundary");
     // Smooth the band's triangles, pair them into quads, smooth again.
+    clock.begin("smooth");
     const int iterations = options.smooth ? options.smoothing_iterations : 0;
     smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations);
     recombine_band(fitted.mesh, kMinRecombinedQuadJacobian);
@@ -199,6 +216,7 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
     return std::move(fitted.mesh);
   };
   auto checked = [&](const Mesh& mesh) {
+    clock.begin("check");
     result.stats.check = options.fit_boundary ? check_fitted_mesh(mesh, domain.geometry()) : check_mesh(mesh);
     clock.lap("check");
     return result.stats.check.valid();

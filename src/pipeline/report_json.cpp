@@ -82,6 +82,9 @@ std::string run_report_json(const std::string& input, const RunOutcome& outcome)
     s += ",\n  \"stage_seconds\": {";
     for (std::size_t i = 0; i < st.stages.size(); ++i)
       s += (i ? ", " : "") + quoted(st.stages[i].stage) + ": " + number(st.stages[i].seconds);
+    s += "},\n  \"stage_peak_rss_mb\": {";
+    for (std::size_t i = 0; i < st.stages.size(); ++i)
+      s += (i ? ", " : "") + quoted(st.stages[i].stage) + ": " + number(st.stages[i].peak_rss_bytes / 1e6);
     s += "},\n  \"total_seconds\": " + number(st.total_seconds());
   }
   return s + "\n}\n";

@@ -25,7 +25,7 @@ namespace {
 // What the command line writes or prints: here the mesh is returned instead.
 const std::set<std::string> kOutputOptions = {"poly",  "mdl",    "output", "vtk",    "gmsh",        "off",
                                               "m3d",   "mvm",    "getfem", "vtu",    "msh41",       "medit",
-                                              "quality", "binary", "svg",  "report", "report-json", "quiet", "no-oct",
+                                              "quality", "binary", "svg",  "report", "report-json", "stats", "quiet", "no-oct",
                                               "help",  "version"};
 
 // A number as the command line would spell it, exactly (17 significant digits for doubles).
@@ -147,9 +147,12 @@ class PyMesh {
 
   py::dict stats() const {
     const mixquad::MeshStats& s = result_.stats;
-    py::dict stages;
-    for (const mixquad::StageTime& t : s.stages)
+    // A stage run twice (the band made again with exact constructions) adds its seconds up.
+    py::dict stages, memory;
+    for (const mixquad::StageTime& t : s.stages) {
       stages[py::str(t.stage)] = stages.contains(t.stage) ? stages[py::str(t.stage)].cast<double>() + t.seconds : t.seconds;
+      memory[py::str(t.stage)] = static_cast<double>(t.peak_rss_bytes) / 1e6;
+    }
     py::dict out;
     out["leaves"] = s.leaves;
     out["max_level"] = s.max_level;
@@ -157,6 +160,7 @@ class PyMesh {
     out["triangles"] = s.triangles;
     out["polygons"] = s.polygons;
     out["seconds"] = stages;
+    out["peak_rss_mb"] = memory;
     out["warnings"] = s.warnings;
     return out;
   }
@@ -303,7 +307,7 @@ PYBIND11_MODULE(mixquad, m) {
       .def_property_readonly("polygons", &PyMesh::polygons, "cells of more than 4 nodes, one array each (rare)")
       .def_property_readonly("cell_data", &PyMesh::cell_data,
                              "level, min_angle (degrees) and scaled_jacobian per cell: triangles, then quads")
-      .def_property_readonly("stats", &PyMesh::stats, "counts, seconds per stage and warnings of the run")
+      .def_property_readonly("stats", &PyMesh::stats, "counts, seconds and peak memory (MB) per stage, and warnings of the run")
       .def("to_meshio", &PyMesh::to_meshio, "the mesh as a meshio.Mesh (needs meshio)")
       .def("write", &PyMesh::write, py::arg("path"), py::arg("quality") = false, py::arg("msh41") = false,
            py::arg("binary") = false,

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 #include <filesystem>
 
 #include "../test_support.hpp"
@@ -160,6 +161,32 @@ TEST(Pipeline, LevelsBeyondDoublePrecisionAreCappedWithAWarning) {
   ASSERT_EQ(r.stats.warnings.size(), 1u);
   EXPECT_NE(r.stats.warnings[0].find("ulps"), std::string::npos) << r.stats.warnings[0];
   EXPECT_LT(r.stats.max_level, 12);
+}
+
+}  // namespace
+}  // namespace mixquad
+
+namespace mixquad {
+namespace {
+
+// Options::progress hears every stage as it begins, in the order of MeshStats::stages, and
+// each stage's peak memory is the process's, so it never falls.
+TEST(Pipeline, ProgressAndStageMemoryFollowTheStages) {
+  Options options;
+  options.surface_level = 5;
+  std::vector<std::string> begun;
+  options.progress = [&](const char* stage) { begun.emplace_back(stage); };
+  const Domain domain = Domain::from_file(test::source_dir() + "/data/a.poly", options);
+  const MeshResult result = generate_mesh(domain, options);
+  ASSERT_EQ(begun.size(), result.stats.stages.size());
+  std::size_t previous = 0;
+  for (std::size_t k = 0; k < begun.size(); ++k) {
+    EXPECT_EQ(begun[k], result.stats.stages[k].stage);
+    EXPECT_GE(result.stats.stages[k].peak_rss_bytes, previous);
+    previous = result.stats.stages[k].peak_rss_bytes;
+  }
+  EXPECT_GT(previous, 1u << 20);
+  EXPECT_LE(previous, peak_rss_bytes());
 }
 
 }  // namespace

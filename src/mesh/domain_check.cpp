@@ -70,12 +70,19 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
     if (on_boundary[n] && !near_polyline(g, Point2{mesh.xy[2 * n], mesh.xy[2 * n + 1]}, tolerance, near))
       ++r.nodes_off_boundary;
 
-  std::vector<std::pair<double, double>> nodes(mesh.num_nodes());
-  for (std::size_t n = 0; n < nodes.size(); ++n) nodes[n] = {mesh.xy[2 * n], mesh.xy[2 * n + 1]};
-  std::sort(nodes.begin(), nodes.end());
+  // Every feature vertex must be a node, exactly: the few features are sorted and each node
+  // looked up among them (no sort of the whole mesh's nodes).
+  std::vector<std::pair<double, double>> features;
   for (std::size_t v = 0; v < b.points.size(); ++v)
-    if (b.is_feature[v] && !std::binary_search(nodes.begin(), nodes.end(), std::make_pair(b.points[v].x, b.points[v].y)))
-      ++r.missing_features;
+    if (b.is_feature[v]) features.emplace_back(b.points[v].x, b.points[v].y);
+  std::sort(features.begin(), features.end());
+  features.erase(std::unique(features.begin(), features.end()), features.end());
+  std::vector<char> found(features.size(), 0);
+  for (std::size_t n = 0; n < mesh.num_nodes(); ++n) {
+    const auto at = std::lower_bound(features.begin(), features.end(), std::make_pair(mesh.xy[2 * n], mesh.xy[2 * n + 1]));
+    if (at != features.end() && *at == std::make_pair(mesh.xy[2 * n], mesh.xy[2 * n + 1])) found[at - features.begin()] = 1;
+  }
+  r.missing_features = static_cast<std::size_t>(std::count(found.begin(), found.end(), 0));
 
   double area = 0;
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {

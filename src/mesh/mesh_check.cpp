@@ -67,13 +67,24 @@ std::size_t count_duplicate_nodes(const Mesh& mesh, double length_tolerance) {
   }
   const double tolerance = std::max(length_tolerance, kDuplicateNodeUlps * std::numeric_limits<double>::epsilon() * largest);
   std::sort(pos.begin(), pos.end());
+  // Runs of one x (the columns of a quadtree mesh are thousands of nodes long): in its own run
+  // a node's nearest later node is the next one; later runs within the tolerance in x are
+  // searched for a y within it.
+  std::vector<std::size_t> run_end(pos.size());
+  for (std::size_t i = pos.size(); i-- > 0;)
+    run_end[i] = i + 1 < pos.size() && pos[i + 1].first == pos[i].first ? run_end[i + 1] : i + 1;
   std::size_t duplicates = 0;
-  for (std::size_t i = 0; i < pos.size(); ++i)
-    for (std::size_t j = i + 1; j < pos.size() && pos[j].first - pos[i].first <= tolerance; ++j)
-      if (std::abs(pos[j].second - pos[i].second) <= tolerance) {
-        ++duplicates;
-        break;
-      }
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    const auto [x, y] = pos[i];
+    bool close = i + 1 < run_end[i] && pos[i + 1].second - y <= tolerance;
+    for (std::size_t run = run_end[i]; !close && run < pos.size() && pos[run].first - x <= tolerance; run = run_end[run]) {
+      const auto first = pos.begin() + static_cast<std::ptrdiff_t>(run);
+      const auto last = pos.begin() + static_cast<std::ptrdiff_t>(run_end[run]);
+      const auto at = std::lower_bound(first, last, std::make_pair(pos[run].first, y - tolerance));
+      close = at != last && at->second <= y + tolerance;
+    }
+    duplicates += close;
+  }
   return duplicates;
 }
 

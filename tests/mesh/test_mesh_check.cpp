@@ -306,6 +306,18 @@ TEST(MeshCheck, TwoNodesOneUlpApartAreDuplicates) {
   EXPECT_EQ(a.boundary_edges, 8u);
 }
 
+// The duplicate search goes by columns of one x: a node one ulp right of another, in the next
+// column, is found, and so is one at the other's place a few columns on.
+TEST(MeshCheck, ANodeOneUlpToTheSideIsADuplicateToo) {
+  MeshBuilder b;
+  b.cell({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  const std::uint32_t corner = b.new_node(std::nextafter(1.0, 2.0), 1.0);
+  b.cell_of({b.node(0, 1), corner, b.node(1, 2), b.node(0, 2)});
+  const MeshCheckReport r = check_mesh(b.mesh());
+  expect_fired(r, {"duplicate_nodes", "hanging_nodes"});  // it is inside the lower square's top edge too
+  EXPECT_EQ(r.duplicate_nodes, 1u);
+}
+
 // With a length tolerance (check_fitted_mesh passes the domain's), a node that close to the
 // inside of a boundary edge hangs and two nodes that close are duplicates; without one, only
 // exact coincidence counts.

@@ -1,5 +1,5 @@
-// The boundary-fitting guarantee matrix: every bundled and shared corpus input at -s 2..9,
-// alone and with -a 2..5, gives a mesh the library checker accepts: oriented, conforming,
+// The boundary-fitting guarantee matrix: every bundled and shared corpus input at -s 1..8,
+// alone and with -a 1..4, gives a mesh the library checker accepts: oriented, conforming,
 // closed boundary with one loop per input loop, boundary nodes on the polyline, every sharp
 // feature a node, nothing outside, the domain's area; and the quality floors
 // (check_quality_floors: quads' scaled Jacobian >= 0.3, angles >= 15 degrees except in small
@@ -23,8 +23,10 @@ struct Config {
 
 std::vector<Config> configs() {
   std::vector<Config> out;
-  for (int s = 2; s <= 9; ++s) out.push_back({0, s});
-  for (int a = 2; a <= 5; ++a) out.push_back({a, 2 * a - 1});
+  // One level below the -s 2..9 and -a 2..5 of before levels matched mesher_roi's: the same
+  // cell sizes.
+  for (int s = 1; s <= 8; ++s) out.push_back({0, s});
+  for (int a = 1; a <= 4; ++a) out.push_back({a, 2 * a});
   return out;
 }
 
@@ -45,7 +47,7 @@ TEST_P(GuaranteeMatrix, EveryLevelGivesAValidFittedMesh) {
   double worst_share = 1.0;
   for (const Config& c : configs()) {
     // The 100k-vertex outline is as fine as its vertices at any level; two levels suffice.
-    if (file.find("100k") != std::string::npos && c.surface != 2 && c.surface != 9) continue;
+    if (file.find("100k") != std::string::npos && c.surface != 1 && c.surface != 8) continue;
     SCOPED_TRACE(file + " -a " + std::to_string(c.all) + " -s " + std::to_string(c.surface));
     options.all_level = c.all;
     options.surface_level = c.surface;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 
 #include "boundary/band_graph.hpp"
 #include "boundary/chords.hpp"
@@ -102,8 +103,10 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
   std::vector<NodeInfo> nodes = classify_nodes(conforming, tree, geometry);
   const std::vector<char> core = core_cells(m, tree, geometry, nodes, options.core_margin, options.snap_fraction);
   const CoreEdges core_edges = mesh_edges(m, &core).boundary;
-  const Chords chords = band_chords(m, geometry, nodes, core_edges);
-  const Walls walls(geometry, chords);
+  // The chords and their walls outlive the fit: smoothing asks them where nodes may slide.
+  const auto guard = std::make_shared<const ChordWalls>(geometry, band_chords(m, geometry, nodes, core_edges));
+  const Chords& chords = guard->chords;
+  const Walls& walls = guard->walls;
   const BandGraph band =
       build_band_graph(m, tree, geometry, chords, walls, nodes, core, core_edges, options.snap_fraction);
   RefinementRequest refinement;
@@ -163,6 +166,9 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
   for (std::size_t p = 0; p < band.mesh_node.size(); ++p)
     if (band.mesh_node[p] != kNone && new_id[band.mesh_node[p]] != kNone) fitted.motion[new_id[band.mesh_node[p]]] = band.motion[p];
   fitted.boundary_points_added = band.projected;
+  fitted.may_slide_to = [guard](const Point2& p, const NodeMotion& motion) {
+    return guard->walls.clear_of_other_walls(p, guard->chords.chord[motion.a]);
+  };
   return fitted;
 }
 

@@ -31,6 +31,10 @@ namespace mixquad {
 struct FittedMesh {
   Mesh mesh;                       // core cells, then the band's triangles (cell_leaf kNoLeaf)
   std::vector<NodeMotion> motion;  // how smoothing may move each node
+  // Whether a sliding node may go to p: clear of every wall but its own chord, by the margin
+  // the band keeps for the points it constructs (Walls::clear_of_other_walls). Sliding into a
+  // taper would otherwise bring a node within the checker's tolerance of the other wall.
+  SlideCheck may_slide_to;
   std::size_t core_cells = 0;
   std::size_t boundary_points_added = 0;  // projections and splits on the input segments
 };

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "geometry/geometry.hpp"
@@ -53,6 +54,16 @@ class Walls {
   const Chords& chords_;
   double clearance_;                          // see clear_of_other_walls
   mutable std::vector<std::uint32_t> near_;  // scratch
+};
+
+// Chords with their walls, kept together (Walls refers to the chords): built once by boundary
+// fitting, asked again by smoothing.
+struct ChordWalls {
+  ChordWalls(const Geometry& g, Chords c) : chords(std::move(c)), walls(g, chords) {}
+  ChordWalls(const ChordWalls&) = delete;
+  ChordWalls& operator=(const ChordWalls&) = delete;
+  const Chords chords;
+  const Walls walls;
 };
 
 }  // namespace mixquad

@@ -2,6 +2,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+
+#include "mixquad/input.hpp"
 
 namespace mixquad {
 
@@ -11,5 +14,8 @@ struct NodeMotion {
   // For Sliding: the node stays on the straight piece between boundary points a and b.
   std::uint32_t a = 0, b = 0;
 };
+
+// Whether a sliding node may move to a point of its piece (empty: anywhere on it).
+using SlideCheck = std::function<bool(const Point2& p, const NodeMotion& motion)>;
 
 }  // namespace mixquad

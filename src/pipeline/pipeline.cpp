@@ -208,9 +208,11 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
     // Smooth the band's triangles, pair them into quads, smooth again.
     clock.begin("smooth");
     const int iterations = options.smooth ? options.smoothing_iterations : 0;
-    smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations);
+    smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations,
+           fitted.may_slide_to);
     recombine_band(fitted.mesh, kMinRecombinedQuadJacobian);
-    smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations);
+    smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations,
+           fitted.may_slide_to);
     clock.lap("smooth");
     if (options.before_check) options.before_check(fitted.mesh);
     return std::move(fitted.mesh);

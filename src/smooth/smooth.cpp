@@ -92,14 +92,18 @@ Point2 onto_piece(const Boundary& b, std::uint32_t ia, std::uint32_t ib, const P
 
 // Moves node n towards its target if that improves its cells (see improves), trying a full,
 // a half and a quarter step.
-bool try_move(Mesh& mesh, SmoothingState& st, const Boundary& boundary, const NodeMotion& motion, std::uint32_t n) {
+bool try_move(Mesh& mesh, SmoothingState& st, const Boundary& boundary, const NodeMotion& motion,
+              const SlideCheck& may_slide_to, std::uint32_t n) {
   const double before = worst_around(st, n);
   if (before >= kGoodEnough) return false;
   const Point2 old{mesh.xy[2 * n], mesh.xy[2 * n + 1]};
   const Point2 goal = target(mesh, st.nc, n);
   for (double step : {1.0, 0.5, 0.25}) {
     Point2 p{old.x + step * (goal.x - old.x), old.y + step * (goal.y - old.y)};
-    if (motion.kind == NodeMotion::Kind::Sliding) p = onto_piece(boundary, motion.a, motion.b, p);
+    if (motion.kind == NodeMotion::Kind::Sliding) {
+      p = onto_piece(boundary, motion.a, motion.b, p);
+      if (may_slide_to && !may_slide_to(p, motion)) continue;
+    }
     mesh.xy[2 * n] = p.x;
     mesh.xy[2 * n + 1] = p.y;
     if (improves(mesh, st, n, before)) {
@@ -134,7 +138,7 @@ std::vector<char> nodes_near_band(const Mesh& mesh, int rings) {
 }
 
 SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeMotion>& motion,
-                   const std::vector<char>& active, int iterations) {
+                   const std::vector<char>& active, int iterations, const SlideCheck& may_slide_to) {
   // Only cells with an active node are ever looked at.
   SmoothingState st{node_cells(mesh), std::vector<double>(mesh.num_cells(), 1.0), {}};
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
@@ -151,7 +155,7 @@ SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeM
     std::fill(next.begin(), next.end(), 0);
     for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n) {
       if (!dirty[n] || motion[n].kind == NodeMotion::Kind::Fixed) continue;
-      if (!try_move(mesh, st, boundary, motion[n], n)) continue;
+      if (!try_move(mesh, st, boundary, motion[n], may_slide_to, n)) continue;
       ++moved;
       for (std::uint32_t i = nc.offset[n]; i < nc.offset[n + 1]; ++i) {
         const std::size_t c = nc.cell[i];

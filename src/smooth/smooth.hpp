@@ -27,7 +27,8 @@ double cell_quality(const Mesh& mesh, std::size_t cell);
 std::vector<char> nodes_near_band(const Mesh& mesh, int rings);
 
 // Smooths the nodes with active[n] set, `iterations` sweeps.
+// A sliding node moves only to points may_slide_to allows (all when it is empty).
 SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeMotion>& motion,
-                   const std::vector<char>& active, int iterations);
+                   const std::vector<char>& active, int iterations, const SlideCheck& may_slide_to = {});
 
 }  // namespace mixquad

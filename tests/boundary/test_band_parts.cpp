@@ -63,41 +63,82 @@ TEST(Recombine, RefusesANonConvexQuad) {
   EXPECT_EQ(out.size(), 2u);
 }
 
-TEST(Smooth, NeverLowersTheWorstCellAndKeepsBoundaryNodesOnTheirPiece) {
-  // A 6x6 grid of quads over [0,6]^2, interior nodes jittered; the bottom row's inner nodes
-  // slide along the bottom side, corners are fixed.
+// A 6x6 grid of quads over [0,6]^2, interior nodes jittered; the bottom row's inner nodes
+// (jittered along x) slide along the bottom side, corners are fixed.
+struct JitteredGrid {
   Mesh mesh;
+  Boundary boundary;
+  std::vector<NodeMotion> motion;
+};
+
+JitteredGrid jittered_grid() {
+  JitteredGrid g;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> jitter(-0.35, 0.35);
   for (int j = 0; j <= 6; ++j)
     for (int i = 0; i <= 6; ++i) {
       const bool inner = i > 0 && i < 6 && j > 0 && j < 6;
-      mesh.add_node(i + (inner || (j == 0 && i > 0 && i < 6) ? jitter(rng) : 0), j + (inner ? jitter(rng) : 0));
+      g.mesh.add_node(i + (inner || (j == 0 && i > 0 && i < 6) ? jitter(rng) : 0), j + (inner ? jitter(rng) : 0));
     }
   for (int j = 0; j < 6; ++j)
     for (int i = 0; i < 6; ++i) {
       const std::uint32_t a = j * 7 + i, n[4] = {a, a + 1, a + 8, a + 7};
-      mesh.add_cell(n, n + 4, 0, kNoLeaf);
+      g.mesh.add_cell(n, n + 4, 0, kNoLeaf);
     }
-  Boundary b;
-  b.points = {{0, 0}, {6, 0}};
-  b.next = {1, 0};
-  std::vector<NodeMotion> motion(mesh.num_nodes());
-  for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n) {
+  g.boundary.points = {{0, 0}, {6, 0}};
+  g.boundary.next = {1, 0};
+  g.motion.resize(g.mesh.num_nodes());
+  for (std::uint32_t n = 0; n < g.mesh.num_nodes(); ++n) {
     const int i = n % 7, j = n / 7;
-    if (i > 0 && i < 6 && j > 0 && j < 6) motion[n].kind = NodeMotion::Kind::Free;
-    if (j == 0 && i > 0 && i < 6) motion[n] = NodeMotion{NodeMotion::Kind::Sliding, 0, 1};
+    if (i > 0 && i < 6 && j > 0 && j < 6) g.motion[n].kind = NodeMotion::Kind::Free;
+    if (j == 0 && i > 0 && i < 6) g.motion[n] = NodeMotion{NodeMotion::Kind::Sliding, 0, 1};
   }
-  double before = 1;
-  for (std::size_t c = 0; c < mesh.num_cells(); ++c) before = std::min(before, cell_quality(mesh, c));
-  const SmoothStats s = smooth(mesh, b, motion, std::vector<char>(mesh.num_nodes(), 1), 20);
-  double after = 1;
-  for (std::size_t c = 0; c < mesh.num_cells(); ++c) after = std::min(after, cell_quality(mesh, c));
+  return g;
+}
+
+double worst_cell(const Mesh& mesh) {
+  double worst = 1;
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) worst = std::min(worst, cell_quality(mesh, c));
+  return worst;
+}
+
+TEST(Smooth, NeverLowersTheWorstCellAndKeepsBoundaryNodesOnTheirPiece) {
+  JitteredGrid g = jittered_grid();
+  const double before = worst_cell(g.mesh);
+  const SmoothStats s = smooth(g.mesh, g.boundary, g.motion, std::vector<char>(g.mesh.num_nodes(), 1), 20);
+  const double after = worst_cell(g.mesh);
   EXPECT_GT(s.moves, 0u);
   EXPECT_GE(after, before);
   EXPECT_GT(after, 0.8);
-  for (int i = 0; i <= 6; ++i) EXPECT_EQ(mesh.xy[2 * i + 1], 0.0) << "bottom node " << i << " left its side";
-  EXPECT_TRUE(check_mesh(mesh).valid());
+  for (int i = 0; i <= 6; ++i) EXPECT_EQ(g.mesh.xy[2 * i + 1], 0.0) << "bottom node " << i << " left its side";
+  EXPECT_TRUE(check_mesh(g.mesh).valid());
+}
+
+// Sliding nodes go only where may_slide_to allows (boundary fitting forbids the walls' margin).
+// Two unit quads side by side; their shared bottom node starts at x = 0.3 on the bottom side
+// (0,0)-(2,0) and would slide to about x = 1.
+TEST(Smooth, SlidingNodesGoOnlyWhereTheGuardAllows) {
+  auto slide = [](const SlideCheck& guard) {
+    Mesh mesh;
+    for (const auto& [x, y] : {std::pair{0.0, 0.0}, {0.3, 0.0}, {2.0, 0.0}, {0.0, 1.0}, {1.0, 1.0}, {2.0, 1.0}})
+      mesh.add_node(x, y);
+    const std::uint32_t left[] = {0, 1, 4, 3}, right[] = {1, 2, 5, 4};
+    mesh.add_cell(left, left + 4, 0, kNoLeaf);
+    mesh.add_cell(right, right + 4, 0, kNoLeaf);
+    Boundary b;
+    b.points = {{0, 0}, {2, 0}};
+    b.next = {1, 0};
+    std::vector<NodeMotion> motion(mesh.num_nodes());
+    motion[1] = NodeMotion{NodeMotion::Kind::Sliding, 0, 1};
+    smooth(mesh, b, motion, std::vector<char>(mesh.num_nodes(), 1), 20, guard);
+    EXPECT_EQ(mesh.xy[3], 0.0);
+    return mesh.xy[2];
+  };
+  EXPECT_GT(slide({}), 0.8);
+  EXPECT_EQ(slide([](const Point2&, const NodeMotion&) { return false; }), 0.3);
+  const double kept_left = slide([](const Point2& p, const NodeMotion&) { return p.x < 0.6; });
+  EXPECT_GT(kept_left, 0.3);
+  EXPECT_LT(kept_left, 0.6);
 }
 
 }  // namespace

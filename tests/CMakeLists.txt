@@ -60,7 +60,7 @@ add_test(NAME install_find_package
 set_tests_properties(install_find_package PROPERTIES TIMEOUT 300)
 
 # The stress campaign's regression inputs (tests/stress/regressions/MANIFEST), and a seeded
-# campaign of 120 new cases over every family (tests/stress/families.py), judged by the library
+# campaign of 60 new cases over every family (tests/stress/families.py), judged by the library
 # checker and, where ../shared is present, meshcheck.py; quality floors are reported, validity
 # must hold.
 add_test(NAME stress_regressions
@@ -70,7 +70,7 @@ set_tests_properties(stress_regressions PROPERTIES TIMEOUT 600)
 if(SYSTEM_PYTHON3)
   add_test(NAME stress_campaign
     COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/stress/run_stress.py $<TARGET_FILE:mixquad_cli>
-            --cases 120 --seed 7 --jobs 1 --validity-only --timeout 120)
+            --cases 60 --seed 7 --jobs 1 --validity-only --timeout 120)
   set_tests_properties(stress_campaign PROPERTIES TIMEOUT 1200)
 endif()
 

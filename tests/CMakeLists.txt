@@ -33,13 +33,13 @@ add_test(NAME cli_end_to_end
 set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 1200)
 
 # The guarantee matrix judged by the independent meshcheck.py (validity and quality floors),
-# where /usr/bin/python3 with numpy and ../shared are present (skipped otherwise). Five of the
-# matrix's option sets keep it to a few minutes (one level below the sets of before levels
-# matched mesher_roi's, so the same cell sizes); the script without options runs all.
+# where /usr/bin/python3 with numpy and ../shared are present (skipped otherwise). Three of the
+# matrix's option sets keep it to a few minutes (cli_end_to_end judges -s 2 and -a 1 -s 5 with
+# meshcheck.py already); the script without options runs all.
 add_test(NAME meshcheck_guarantee_matrix
   COMMAND ${CMAKE_COMMAND} -E env MIXQUAD_BIN=$<TARGET_FILE:mixquad_cli>
           bash ${CMAKE_CURRENT_SOURCE_DIR}/boundary/meshcheck_matrix.sh ${PROJECT_SOURCE_DIR}
-          "-s 2" "-s 4" "-s 8" "-a 2 -s 4" "-a 4 -s 8")
+          "-s 4" "-s 8" "-a 4 -s 8")
 set_tests_properties(meshcheck_guarantee_matrix PROPERTIES TIMEOUT 1500 SKIP_RETURN_CODE 77)
 
 # Every output format through its external readers (meshio, Gmsh, where installed), every

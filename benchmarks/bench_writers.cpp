@@ -52,10 +52,7 @@ void write_format(benchmark::State& state, mixquad::MeshFormat format, mixquad::
 void register_cases() {
   using mixquad::Encoding;
   using mixquad::MeshFormat;
-  const MeshFormat formats[] = {MeshFormat::Vtk, MeshFormat::Vtu,  MeshFormat::Gmsh22, MeshFormat::Gmsh41,
-                                MeshFormat::Off, MeshFormat::M3d,  MeshFormat::Mvm,    MeshFormat::GetFem,
-                                MeshFormat::Medit};
-  for (const MeshFormat f : formats) {
+  for (const MeshFormat f : mixquad::kMeshFormats) {
     const bool quality = mixquad::format_supports_quality(f);
     const std::string name = "ascii/" + mixquad::format_name(f) + (quality ? " -q" : "");
     benchmark::RegisterBenchmark(name.c_str(), [f, quality](benchmark::State& s) { write_format(s, f, Encoding::Ascii, quality); })

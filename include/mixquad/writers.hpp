@@ -34,6 +34,11 @@ enum class MeshFormat {
   Medit,   // Medit / Gamma Mesh Format ASCII
 };
 
+// Every format, in the enum's order.
+inline constexpr MeshFormat kMeshFormats[] = {MeshFormat::Vtk,    MeshFormat::Vtu, MeshFormat::Gmsh22,
+                                              MeshFormat::Gmsh41, MeshFormat::Off, MeshFormat::M3d,
+                                              MeshFormat::Mvm,    MeshFormat::GetFem, MeshFormat::Medit};
+
 // The file name extension with its dot: ".vtk", ".vtu", ".msh" (both Gmsh versions), ".off",
 // ".m3d", ".mvm", ".gmf" (GetFem, as the reference names it) and ".mesh" (Medit).
 std::string format_extension(MeshFormat format);

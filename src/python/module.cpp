@@ -91,21 +91,18 @@ std::vector<mixquad::Point2> points_of(const py::handle& array_like, const std::
   return out;
 }
 
-// The cells in the module's order: triangles, then quads, then any polygons.
-std::vector<std::uint32_t> output_order(const mixquad::Mesh& mesh) {
-  std::vector<std::uint32_t> order;
-  order.reserve(mesh.num_cells());
-  for (const mixquad::CellType type : {mixquad::CellType::Triangle, mixquad::CellType::Quad, mixquad::CellType::Polygon})
-    for (std::uint32_t c = 0; c < mesh.num_cells(); ++c)
-      if (mesh.cell_type(c) == type) order.push_back(c);
-  return order;
-}
-
 // The result: the C++ mesh, kept for Mesh.write, and its arrays as NumPy sees them.
 class PyMesh {
  public:
   PyMesh(mixquad::MeshResult result, mixquad::InputPolylines input, mixquad::CellQualityData quality)
-      : result_(std::move(result)), input_(std::move(input)), quality_(std::move(quality)) {}
+      : result_(std::move(result)), input_(std::move(input)), quality_(std::move(quality)) {
+    for (std::size_t k = 0; k < kOrder.size(); ++k) {
+      type_start_[k] = order_.size();
+      for (std::uint32_t c = 0; c < mesh().num_cells(); ++c)
+        if (mesh().cell_type(c) == kOrder[k]) order_.push_back(c);
+    }
+    type_start_[kOrder.size()] = order_.size();
+  }
 
   const mixquad::Mesh& mesh() const { return result_.mesh; }
 
@@ -115,20 +112,21 @@ class PyMesh {
     return out;
   }
 
+  // Triangles (k, 3) or quads (l, 4), in their rows of the module's order.
   py::array_t<std::int64_t> cells(mixquad::CellType type) const {
+    const auto [first, last] = rows(type);
     const std::size_t corners = type == mixquad::CellType::Triangle ? 3 : 4;
-    std::vector<std::int64_t> nodes;
-    for (std::size_t c = 0; c < mesh().num_cells(); ++c)
-      if (mesh().cell_type(c) == type) nodes.insert(nodes.end(), mesh().cell_begin(c), mesh().cell_begin(c) + corners);
-    py::array_t<std::int64_t> out({static_cast<py::ssize_t>(nodes.size() / corners), static_cast<py::ssize_t>(corners)});
-    std::copy(nodes.begin(), nodes.end(), out.mutable_data());
+    py::array_t<std::int64_t> out({static_cast<py::ssize_t>(last - first), static_cast<py::ssize_t>(corners)});
+    std::int64_t* to = out.mutable_data();
+    for (std::size_t r = first; r < last; ++r) to = std::copy(mesh().cell_begin(order_[r]), mesh().cell_begin(order_[r]) + corners, to);
     return out;
   }
 
   py::list polygons() const {
+    const auto [first, last] = rows(mixquad::CellType::Polygon);
     py::list out;
-    for (std::size_t c = 0; c < mesh().num_cells(); ++c) {
-      if (mesh().cell_type(c) != mixquad::CellType::Polygon) continue;
+    for (std::size_t r = first; r < last; ++r) {
+      const std::uint32_t c = order_[r];
       py::array_t<std::int64_t> nodes(static_cast<py::ssize_t>(mesh().cell_size(c)));
       std::copy(mesh().cell_begin(c), mesh().cell_begin(c) + mesh().cell_size(c), nodes.mutable_data());
       out.append(nodes);
@@ -137,11 +135,10 @@ class PyMesh {
   }
 
   py::dict cell_data() const {
-    const std::vector<std::uint32_t> order = output_order(mesh());
     py::dict out;
-    out["level"] = gather(quality_.level, order);
-    out["min_angle"] = gather(quality_.min_angle, order);
-    out["scaled_jacobian"] = gather(quality_.scaled_jacobian, order);
+    out["level"] = gather(quality_.level);
+    out["min_angle"] = gather(quality_.min_angle);
+    out["scaled_jacobian"] = gather(quality_.scaled_jacobian);
     return out;
   }
 
@@ -200,7 +197,7 @@ class PyMesh {
     const std::size_t dot = path.find_last_of('.');
     const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
     if (ext == ".svg") return mixquad::write_svg(mesh(), &input_, path);
-    for (const mixquad::MeshFormat format : kFormats) {
+    for (const mixquad::MeshFormat format : mixquad::kMeshFormats) {
       if (mixquad::format_extension(format) != ext) continue;
       if (ext == ".msh" && (format == mixquad::MeshFormat::Gmsh41) != msh41) continue;
       py::gil_scoped_release unlocked;
@@ -212,22 +209,29 @@ class PyMesh {
   }
 
  private:
-  static constexpr std::array<mixquad::MeshFormat, 9> kFormats = {
-      mixquad::MeshFormat::Vtk, mixquad::MeshFormat::Vtu, mixquad::MeshFormat::Gmsh22,
-      mixquad::MeshFormat::Gmsh41, mixquad::MeshFormat::Off, mixquad::MeshFormat::M3d,
-      mixquad::MeshFormat::Mvm, mixquad::MeshFormat::GetFem, mixquad::MeshFormat::Medit};
+  // The module's cell order: triangles, then quads, then any polygons. cells(), polygons() and
+  // cell_data() all read their rows from it, so they line up.
+  static constexpr std::array<mixquad::CellType, 3> kOrder = {mixquad::CellType::Triangle, mixquad::CellType::Quad,
+                                                              mixquad::CellType::Polygon};
+
+  std::pair<std::size_t, std::size_t> rows(mixquad::CellType type) const {
+    const std::size_t k = static_cast<std::size_t>(std::find(kOrder.begin(), kOrder.end(), type) - kOrder.begin());
+    return {type_start_[k], type_start_[k + 1]};
+  }
 
   template <class T>
-  static py::array_t<T> gather(const std::vector<T>& values, const std::vector<std::uint32_t>& order) {
-    py::array_t<T> out(static_cast<py::ssize_t>(order.size()));
+  py::array_t<T> gather(const std::vector<T>& values) const {
+    py::array_t<T> out(static_cast<py::ssize_t>(order_.size()));
     T* data = out.mutable_data();
-    for (std::size_t k = 0; k < order.size(); ++k) data[k] = values[order[k]];
+    for (std::size_t k = 0; k < order_.size(); ++k) data[k] = values[order_[k]];
     return out;
   }
 
   mixquad::MeshResult result_;
   mixquad::InputPolylines input_;
   mixquad::CellQualityData quality_;
+  std::vector<std::uint32_t> order_;              // mesh cells, in the module's order
+  std::array<std::size_t, kOrder.size() + 1> type_start_{};  // rows of each type in order_
 };
 
 void warn(const std::string& message) { PyErr_WarnEx(PyExc_UserWarning, message.c_str(), 1); }

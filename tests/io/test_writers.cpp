@@ -27,10 +27,6 @@ using Words = std::vector<std::string>;
 
 namespace {
 
-const MeshFormat kAllFormats[] = {MeshFormat::Vtk,    MeshFormat::Vtu,    MeshFormat::Gmsh22,
-                                  MeshFormat::Gmsh41, MeshFormat::Off,    MeshFormat::M3d,
-                                  MeshFormat::Mvm,    MeshFormat::GetFem, MeshFormat::Medit};
-
 class Writers : public mixquad::test::TempDirTest {
  protected:
   // Names in the directory that look like a writer's temporary.
@@ -458,7 +454,7 @@ TEST_F(Writers, Medit) {
 TEST_F(Writers, FormatTable) {
   const Words extensions = words(".vtk .vtu .msh .msh .off .m3d .mvm .gmf .mesh");
   Words found;
-  for (MeshFormat f : kAllFormats) found.push_back(mixquad::format_extension(f));
+  for (MeshFormat f : mixquad::kMeshFormats) found.push_back(mixquad::format_extension(f));
   EXPECT_EQ(found, extensions);
   EXPECT_EQ(mixquad::format_name(MeshFormat::Gmsh41), "Gmsh MSH 4.1");
   EXPECT_TRUE(mixquad::format_supports_quality(MeshFormat::Gmsh22));
@@ -471,7 +467,7 @@ TEST_F(Writers, FormatTable) {
 TEST_F(Writers, WriteMeshDispatchesEveryFormat) {
   const mixquad::Mesh mesh = two_cells();
   const mixquad::CellQualityData q = mixquad::compute_cell_quality(mesh);
-  for (MeshFormat f : kAllFormats) {
+  for (MeshFormat f : mixquad::kMeshFormats) {
     const std::string target =
         path("mesh_" + std::to_string(static_cast<int>(f)) + mixquad::format_extension(f));
     mixquad::write_mesh(mesh, f, target, &q);
@@ -487,7 +483,7 @@ TEST_F(Writers, WriteMeshDispatchesEveryFormat) {
 // A format that cannot hold a polygon refuses the mesh before touching the target.
 TEST_F(Writers, PolygonRefusedWhereUnsupported) {
   const mixquad::Mesh mesh = with_polygon();
-  for (MeshFormat f : kAllFormats) {
+  for (MeshFormat f : mixquad::kMeshFormats) {
     const std::string target =
         path("poly_" + std::to_string(static_cast<int>(f)) + mixquad::format_extension(f));
     if (mixquad::format_supports_polygons(f)) {
@@ -511,7 +507,7 @@ TEST_F(Writers, PolygonRefusedWhereUnsupported) {
 
 TEST_F(Writers, UnwritablePathThrowsAndLeavesNoFile) {
   const mixquad::Mesh mesh = two_cells();
-  for (MeshFormat f : kAllFormats) {
+  for (MeshFormat f : mixquad::kMeshFormats) {
     const std::string target = path("no/such/dir/mesh" + mixquad::format_extension(f));
     try {
       mixquad::write_mesh(mesh, f, target);

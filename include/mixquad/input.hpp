@@ -49,6 +49,15 @@ struct NamedRing {
   std::string name;  // "feature 3, polygon 2, ring 1"
 };
 
+// A region seed (Triangle's regional attribute): the face of the domain holding `point` gets
+// `label`, and its elements are at most `max_area` large (0: no bound).
+struct RegionSeed {
+  Point2 point;
+  std::int32_t label = 0;
+  double max_area = 0.0;
+  int line = 0;  // source line, 0 if unknown
+};
+
 struct InputPolylines {
   std::string file;               // path as given, used in every message
   int index_base = 1;             // numbering used by the file, for messages (0 or 1)
@@ -58,6 +67,7 @@ struct InputPolylines {
   std::vector<InputSegment> segments;
   std::vector<Point2> holes;      // hole points (Triangle semantics); may be empty
   std::vector<int> hole_line;
+  std::vector<RegionSeed> region_seeds;  // may be empty: every face gets label 0
   std::vector<InputLoop> loops;   // filled by assemble_loops()
 
   // "vertex N" as the file numbers it, or "feature 3, ring 1, point 5" for named rings.

@@ -17,6 +17,10 @@ struct Mesh {
   std::vector<std::uint32_t> cell_node;    // counter-clockwise node lists
   std::vector<std::uint8_t> cell_level;    // quadtree level of the leaf the cell came from
   std::vector<std::uint32_t> cell_leaf;    // index of that leaf in the final quadtree, or kNoLeaf
+  // Regions: the faces of the domain the input's loops bound (one without interfaces). Each
+  // cell lies in one; a region's label is its seed's (Triangle's regional attribute), 0 without.
+  std::vector<std::uint32_t> cell_region;  // per cell: its region
+  std::vector<std::int32_t> region_label{0};  // per region
 
   Mesh() : cell_offset{0} {}
   std::size_t num_nodes() const { return xy.size() / 2; }
@@ -34,12 +38,23 @@ struct Mesh {
   }
   // Nodes are given counter-clockwise.
   template <class It>
-  void add_cell(It first, It last, std::uint8_t level, std::uint32_t leaf) {
+  void add_cell(It first, It last, std::uint8_t level, std::uint32_t leaf, std::uint32_t region = 0) {
     cell_node.insert(cell_node.end(), first, last);
     cell_offset.push_back(static_cast<std::uint32_t>(cell_node.size()));
     cell_level.push_back(level);
     cell_leaf.push_back(leaf);
+    cell_region.push_back(region);
   }
+  std::size_t num_regions() const { return region_label.size(); }
+  // Whether the regions say anything: more than one, or a labelled one. The writers add region
+  // data then (a mesh of one unlabelled region is written as before regions existed).
+  bool has_regions() const { return region_label.size() > 1 || region_label[0] != 0; }
+  std::vector<std::int32_t> cell_labels() const {
+    std::vector<std::int32_t> labels(num_cells());
+    for (std::size_t c = 0; c < labels.size(); ++c) labels[c] = cell_label(c);
+    return labels;
+  }
+  std::int32_t cell_label(std::size_t c) const { return region_label[cell_region[c]]; }
 };
 
 }  // namespace mixquad

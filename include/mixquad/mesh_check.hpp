@@ -36,8 +36,13 @@ struct MeshCheckReport {
   std::size_t input_loops = 0;
   std::size_t nodes_off_boundary = 0;   // boundary nodes not on the input polyline
   std::size_t missing_features = 0;     // sharp input vertices that are not mesh nodes
-  std::size_t cells_outside = 0;        // cells whose centroid is not inside the domain
+  // Cells whose centroid is not inside the domain, or not in the region the cell claims.
+  std::size_t cells_outside = 0;
   double area_error = 0;                // |mesh area - domain area| / domain area
+  // Regions (with more than one) whose cells' area or outline is not the region's: the area
+  // off by more than its tolerance, or the edges around the region's cells not closed into one
+  // loop per input loop around it.
+  std::size_t misfit_regions = 0;
   // The area error the boundary-node tolerance allows: 1e-6, or more where boundary nodes
   // may lie that far off the polyline because doubles are that coarse (a shape a few
   // thousand ulps wide far from the origin): perimeter x node tolerance / area, at most 1e-3.
@@ -46,7 +51,7 @@ struct MeshCheckReport {
   bool valid() const {
     return inverted == 0 && degenerate == 0 && bad_edges == 0 && hanging_nodes == 0 && duplicate_nodes == 0 && unused_nodes == 0 &&
            open_boundary_nodes == 0 && boundary_loops == input_loops && nodes_off_boundary == 0 &&
-           missing_features == 0 && cells_outside == 0 && area_error <= area_tolerance;
+           missing_features == 0 && cells_outside == 0 && area_error <= area_tolerance && misfit_regions == 0;
   }
   // One line listing the failed properties (empty when valid).
   std::string problems() const;
@@ -70,8 +75,10 @@ class InvalidMeshError : public std::runtime_error {
 // the edge's ends) hangs, as does a node exactly on such an edge.
 MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance = 0);
 
-// Structural validity and the fit to the domain: closed boundary with one loop per input loop,
-// boundary nodes on the input polyline, every sharp feature a node, no cell outside, area.
+// Structural validity and the fit to the domain: closed boundary with one loop per outer input
+// loop (interfaces lie inside the mesh), boundary and interface nodes on the input polyline,
+// every sharp feature a node, no cell outside or in another region than its own, the area of
+// the domain and of each region, and each region closed by one loop per input loop around it.
 // The length tolerance is the domain's (meshcheck.py's): 1e-9 of the diagonal, less where the
 // input's own features are closer.
 MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Domain& domain);

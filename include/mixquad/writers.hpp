@@ -61,7 +61,8 @@ void write_mesh(const Mesh& mesh, MeshFormat format, const std::string& path,
                 const CellQualityData* quality = nullptr, Encoding encoding = Encoding::Ascii);
 
 // Legacy VTK ASCII unstructured grid (VTK_TRIANGLE 5, VTK_QUAD 9, VTK_POLYGON 7), 17 significant
-// digits. With quality: CELL_DATA arrays level (int), type (int: 3 tri, 4 quad, 5 polygon),
+// digits. Where the mesh has regions (Mesh::has_regions), CELL_DATA array region (int: the
+// label). With quality: CELL_DATA arrays level (int), type (int: 3 tri, 4 quad, 5 polygon),
 // min_angle (double, degrees) and scaled_jacobian (double).
 void write_vtk(const Mesh& mesh, const std::string& path, bool with_quality);
 void write_vtk(const Mesh& mesh, const std::string& path, const CellQualityData* quality);
@@ -72,11 +73,13 @@ void write_vtu(const Mesh& mesh, const std::string& path, const CellQualityData*
 // header_type UInt64: each array is its byte count, then its bytes).
 void write_vtk_binary(const Mesh& mesh, const std::string& path, const CellQualityData* quality);
 void write_vtu_binary(const Mesh& mesh, const std::string& path, const CellQualityData* quality);
-// Gmsh MSH 2.2 ASCII (triangles type 2, quads type 3, tags: physical 1, elementary 1); the
-// quality arrays as one $ElementData section each.
+// Gmsh MSH 2.2 ASCII (triangles type 2, quads type 3; tags: physical = the region's label,
+// shifted to start at 1 where a label is below 1, elementary = region + 1; $PhysicalNames
+// "region <label>" where the mesh has regions); the quality arrays as one $ElementData each.
 void write_gmsh22(const Mesh& mesh, const std::string& path, const CellQualityData* quality);
-// Gmsh MSH 4.1 ASCII: one surface entity (tag 1, physical group 1) holding every node and
-// element; element tag c + 1 for cell c; the quality arrays as one $ElementData each.
+// Gmsh MSH 4.1 ASCII: one surface entity per region (tag region + 1, in the physical group of
+// its label as in 2.2), every node in surface 1's block; element tag c + 1 for cell c; the
+// quality arrays as one $ElementData each.
 void write_gmsh41(const Mesh& mesh, const std::string& path, const CellQualityData* quality);
 // OFF: 0-based faces of any size; triangles carry the reference's green face colour.
 void write_off(const Mesh& mesh, const std::string& path);
@@ -87,11 +90,13 @@ void write_mvm(const Mesh& mesh, const std::string& path);
 // GetFEM mesh file (GT_PK(2,1) triangles, GT_QK(2,1) quads in GetFEM's node order).
 void write_getfem(const Mesh& mesh, const std::string& path);
 // Medit ASCII, MeshVersionFormatted 2 (doubles), 1-based; each element's reference is its
-// quadtree level. Triangles are listed before quads.
+// region label where the mesh has regions, else its quadtree level. Triangles are listed
+// before quads.
 void write_medit(const Mesh& mesh, const std::string& path);
 
-// SVG picture: elements filled by type (quads, triangles, polygons), thin element edges,
-// the input loops drawn on top. `input` may be null.
+// SVG picture: elements filled by type (quads, triangles, polygons), or by region label and
+// type where the mesh has regions; thin element edges, the input loops drawn on top. `input`
+// may be null.
 void write_svg(const Mesh& mesh, const InputPolylines* input, const std::string& path);
 
 namespace detail {

@@ -160,7 +160,7 @@ std::uint32_t add_chain_point(const BandContext& ctx, BandGraph& graph, std::uin
   graph.motion.push_back(NodeMotion{NodeMotion::Kind::Sliding, c, end});
   const auto id = static_cast<std::uint32_t>(graph.points.size() - 1);
   graph.constraints.push_back({last, id});
-  graph.boundary_pieces.push_back({last, id});
+  graph.boundary_pieces.push_back({{last, id}, ctx.g.boundary().loop[c]});
   ++graph.projected;
   return id;
 }
@@ -204,7 +204,7 @@ void add_boundary_chains(const BandContext& ctx, const std::vector<std::array<st
       const std::uint32_t id = q.id != kNone ? q.id : add_chain_point(ctx, graph, c, last, q.t);
       if (q.id != kNone) {
         graph.constraints.push_back({last, id});
-        if (!joined_by_core_edge(last, id)) graph.boundary_pieces.push_back({last, id});
+        if (!joined_by_core_edge(last, id)) graph.boundary_pieces.push_back({{last, id}, ctx.g.boundary().loop[c]});
       }
       last = id;
     }

@@ -15,6 +15,12 @@
 
 namespace mixquad {
 
+// A constraint along the input boundary, directed as its loop runs (the domain on its left).
+struct BoundaryPiece {
+  std::array<std::uint32_t, 2> ends;
+  std::uint32_t loop;
+};
+
 // Points 0..nb-1 are the boundary vertices.
 struct BandGraph {
   std::vector<TriangulationPoint> points;
@@ -22,10 +28,9 @@ struct BandGraph {
   std::vector<NodeMotion> motion;        // per point
   std::vector<std::array<std::uint32_t, 2>> constraints;
   std::vector<std::array<std::uint32_t, 2>> core_edges;  // the constraints that must not be split
-  // The constraints along the input boundary, directed as its loops run (the domain on their
-  // left): they tell on which side of the boundary a triangle lies without constructing
-  // anything.
-  std::vector<std::array<std::uint32_t, 2>> boundary_pieces;
+  // The constraints along the input boundary: they tell which region a triangle beside them
+  // lies in without constructing anything.
+  std::vector<BoundaryPiece> boundary_pieces;
   std::size_t projected = 0;
 };
 

@@ -4,10 +4,12 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <numeric>
 
 #include "boundary/band_graph.hpp"
 #include "boundary/chords.hpp"
 #include "boundary/core_cells.hpp"
+#include "core/measures.hpp"
 #include "geometry/constrained_triangulation.hpp"
 #include "mesh/mesh_edges.hpp"
 
@@ -19,27 +21,33 @@ constexpr std::uint32_t kNone = kNoPoint;
 
 double squared_length(const Point2& a, const Point2& b) { return (b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y); }
 
-// Which triangulation regions are band. A region with a triangle on a boundary piece lies on
-// the piece's left (inside the domain) or right, which the piece's direction tells exactly;
-// the others (no piece survived the triangulation whole) are probed at the centroid of their
-// largest triangle. Either way a region in a core cell is not band.
-std::vector<char> band_regions(const TriangulationResult& tri, const BandGraph& band, const Mesh& m,
-                               const Quadtree& tree, const std::vector<char>& core, const Geometry& g) {
-  std::vector<std::array<std::uint32_t, 2>> pieces = band.boundary_pieces;
-  std::sort(pieces.begin(), pieces.end());
-  auto is_piece = [&](std::uint32_t a, std::uint32_t b) {
-    return std::binary_search(pieces.begin(), pieces.end(), std::array<std::uint32_t, 2>{a, b});
+// The domain region each triangulation region of the band lies in, kNoRegion for those that
+// are not band. A triangulation region with a triangle on a boundary piece lies in the region
+// on the piece's left or right, which the piece's direction tells exactly; the others (no
+// piece survived the triangulation whole) are located at the centroid of their largest
+// triangle. Either way a triangulation region in a core cell is not band.
+std::vector<std::int32_t> band_regions(const TriangulationResult& tri, const BandGraph& band, const Mesh& m,
+                                       const Quadtree& tree, const std::vector<char>& core, const Geometry& g) {
+  const Boundary& boundary = g.boundary();
+  std::vector<BoundaryPiece> pieces = band.boundary_pieces;
+  auto by_ends = [](const BoundaryPiece& x, const BoundaryPiece& y) { return x.ends < y.ends; };
+  std::sort(pieces.begin(), pieces.end(), by_ends);
+  // The loop of the piece from a to b, or kNone.
+  auto piece_loop = [&](std::uint32_t a, std::uint32_t b) {
+    const BoundaryPiece key{{a, b}, 0};
+    const auto at = std::lower_bound(pieces.begin(), pieces.end(), key, by_ends);
+    return at != pieces.end() && at->ends == key.ends ? at->loop : kNone;
   };
-  enum Side : char { Unknown, Inside, Outside };
-  std::vector<char> side(tri.num_regions, Unknown);
+  constexpr std::int32_t kUnknown = kNoRegion - 1;
+  std::vector<std::int32_t> side(tri.num_regions, kUnknown);
   std::vector<double> best_area(tri.num_regions, -1.0);
   std::vector<std::uint32_t> best(tri.num_regions, 0);
   for (std::uint32_t t = 0; t < tri.triangles.size(); ++t) {
     const auto& v = tri.triangles[t];
     const std::uint32_t r = tri.region[t];
-    for (int k = 0; k < 3 && side[r] == Unknown; ++k) {
-      if (is_piece(v[k], v[(k + 1) % 3])) side[r] = Inside;
-      else if (is_piece(v[(k + 1) % 3], v[k])) side[r] = Outside;
+    for (int k = 0; k < 3 && side[r] == kUnknown; ++k) {
+      if (const std::uint32_t l = piece_loop(v[k], v[(k + 1) % 3]); l != kNone) side[r] = boundary.left_region[l];
+      else if (const std::uint32_t l2 = piece_loop(v[(k + 1) % 3], v[k]); l2 != kNone) side[r] = boundary.right_region[l2];
     }
     const Point2 &a = tri.points[v[0]], &b = tri.points[v[1]], &c = tri.points[v[2]];
     const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
@@ -48,7 +56,7 @@ std::vector<char> band_regions(const TriangulationResult& tri, const BandGraph& 
       best[r] = t;
     }
   }
-  std::vector<char> is_band(tri.num_regions, 0);
+  std::vector<std::int32_t> band_region(tri.num_regions, kNoRegion);
   for (std::uint32_t r = 0; r < tri.num_regions; ++r) {
     const auto& t = tri.triangles[best[r]];
     const Point2 centroid{(tri.points[t[0]].x + tri.points[t[1]].x + tri.points[t[2]].x) / 3,
@@ -58,12 +66,46 @@ std::vector<char> band_regions(const TriangulationResult& tri, const BandGraph& 
     // off their line (on doubles), outside the boundary whatever its centroid rounds to.
     const Point2 &a = tri.points[t[0]], &b = tri.points[t[1]], &c = tri.points[t[2]];
     const double longest2 = std::max({squared_length(a, b), squared_length(b, c), squared_length(c, a)});
-    if (side[r] == Unknown && best_area[r] <= 2e-12 * longest2) continue;
-    const bool inside = side[r] != Unknown ? side[r] == Inside : g.contains(centroid);
-    is_band[r] = inside && core_cell_at(m, tree, core, centroid) == kNone;
+    if (side[r] == kUnknown && best_area[r] <= 2e-12 * longest2) continue;
+    if (core_cell_at(m, tree, core, centroid) != kNone) continue;
+    band_region[r] = side[r] != kUnknown ? side[r] : g.region_at(centroid);
   }
-  return is_band;
+  return band_region;
 }
+
+// The region of each core cell. Core cells joined by an edge lie in one region unless the
+// edge lies on an interface, which only an edge with both ends on the boundary can: the
+// components across the other edges are located once each, at a cell's centroid (a core cell
+// meets no boundary segment, so its centroid is well inside its region).
+std::vector<std::int32_t> core_cell_regions(const Mesh& m, const std::vector<char>& core,
+                                            const std::vector<NodeInfo>& nodes, const Geometry& g) {
+  std::vector<std::int32_t> region(m.num_cells(), kNoRegion);
+  if (g.boundary().regions.size() == 1) {
+    for (std::size_t c = 0; c < m.num_cells(); ++c)
+      if (core[c]) region[c] = 0;
+    return region;
+  }
+  std::vector<std::uint32_t> component(m.num_cells());
+  std::iota(component.begin(), component.end(), 0u);
+  auto find = [&](std::uint32_t x) {
+    while (component[x] != x) x = component[x] = component[component[x]];
+    return x;
+  };
+  for (const SharedEdge& e : shared_edges(m, &core))
+    if (nodes[e.nodes[0]].status != NodeStatus::OnBoundary || nodes[e.nodes[1]].status != NodeStatus::OnBoundary)
+      component[find(e.cells[0])] = find(e.cells[1]);
+  for (std::uint32_t c = 0; c < m.num_cells(); ++c) {
+    if (!core[c]) continue;
+    const std::uint32_t root = find(c);
+    if (region[root] == kNoRegion) region[root] = g.region_at(cell_centroid(m, c));
+    region[c] = region[root];
+  }
+  return region;
+}
+
+// A cell's region as the mesh stores it. The core and the band lie in the domain; a cell found
+// in none (a bug) is stored in region 0, where the checker finds it in the wrong region.
+std::uint32_t region_index(std::int32_t region) { return region == kNoRegion ? 0 : static_cast<std::uint32_t>(region); }
 
 // How a point the triangulation added may move: refinement's interior points freely; a
 // midpoint of a boundary piece along that piece's chord; a point where constraints overlap
@@ -132,10 +174,13 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
     geometry.record_decisions("band orientation", tally.orientation.calls, tally.orientation.disagreements);
     geometry.record_decisions("band in-circle", tally.in_circle.calls, tally.in_circle.disagreements);
   }
-  const std::vector<char> is_band = band_regions(tri, band, m, tree, core, geometry);
+  const std::vector<std::int32_t> band_region = band_regions(tri, band, m, tree, core, geometry);
+  const std::vector<std::int32_t> core_region = core_cell_regions(m, core, nodes, geometry);
   // The fitted mesh: core cells with their nodes renumbered, then the band's triangles.
   FittedMesh fitted;
   Mesh& out = fitted.mesh;
+  out.region_label.clear();
+  for (const Region& r : geometry.boundary().regions) out.region_label.push_back(r.label);
   std::vector<std::uint32_t> new_id(m.num_nodes(), kNone);
   auto map_node = [&](std::uint32_t n, NodeMotion motion) {
     if (new_id[n] == kNone) {
@@ -148,19 +193,20 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
     if (!core[c]) continue;
     std::uint32_t ids[4];
     for (std::size_t k = 0; k < m.cell_size(c); ++k) ids[k] = map_node(m.cell_begin(c)[k], NodeMotion{NodeMotion::Kind::Free, 0, 0});
-    out.add_cell(ids, ids + m.cell_size(c), m.cell_level[c], m.cell_leaf[c]);
+    out.add_cell(ids, ids + m.cell_size(c), m.cell_level[c], m.cell_leaf[c], region_index(core_region[c]));
     ++fitted.core_cells;
   }
   std::vector<std::uint32_t> point_id(tri.points.size(), kNone);
   for (std::size_t t = 0; t < tri.triangles.size(); ++t) {
-    if (!is_band[tri.region[t]]) continue;
+    const std::int32_t region = band_region[tri.region[t]];
+    if (region == kNoRegion) continue;
     std::uint32_t ids[3];
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t p = tri.triangles[t][k];
       if (point_id[p] == kNone) point_id[p] = band_point_node(band, tri, p, out, fitted.motion, map_node);
       ids[k] = point_id[p];
     }
-    out.add_cell(ids, ids + 3, band_cell_level(tree, tri, t), kNoLeaf);
+    out.add_cell(ids, ids + 3, band_cell_level(tree, tri, t), kNoLeaf, region_index(region));
   }
   // A core node on the boundary may slide: the core cells registered it as free.
   for (std::size_t p = 0; p < band.mesh_node.size(); ++p)

@@ -90,6 +90,9 @@ std::vector<NodeInfo> classify_nodes(const ConformingMesh& cm, const Quadtree& t
       if (leaf < 0) next_to_outside = true;  // a removed quadrant, or beyond the root grid
       else if (tree.leaves[leaf].location == Location::Crossing) next_to_crossing = true;
       else next_to_inside = true;
+      // A leaf the boundary only touches counts as crossing: an interface along lattice lines
+      // has inside leaves on both sides, and its nodes are on it.
+      if (leaf >= 0 && tree.seg_offset[leaf + 1] > tree.seg_offset[leaf]) next_to_crossing = true;
     }
     if (!next_to_crossing && !next_to_outside) continue;
     const Point2 p = node_point(cm.mesh, static_cast<std::uint32_t>(n));

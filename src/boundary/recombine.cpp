@@ -29,7 +29,7 @@ struct Candidate {
 };
 
 std::vector<Candidate> candidates(const std::vector<double>& xy, const std::vector<std::array<std::uint32_t, 3>>& tris,
-                                  double min_jacobian) {
+                                  const std::vector<std::uint32_t>& part, double min_jacobian) {
   std::vector<HalfEdge> edges;
   edges.reserve(3 * tris.size());
   for (std::uint32_t t = 0; t < tris.size(); ++t)
@@ -43,6 +43,7 @@ std::vector<Candidate> candidates(const std::vector<double>& xy, const std::vect
     const HalfEdge& e = edges[i];
     const HalfEdge& f = edges[i + 1];
     if (e.lo != f.lo || e.hi != f.hi) continue;
+    if (!part.empty() && part[e.triangle] != part[f.triangle]) continue;
     // Triangle e is (a, b, c) with the shared edge a-b; triangle f holds b-a and its apex d.
     const auto& te = tris[e.triangle];
     const std::uint32_t a = te[e.corner], b = te[(e.corner + 1) % 3], c = te[(e.corner + 2) % 3];
@@ -64,40 +65,47 @@ std::vector<Candidate> candidates(const std::vector<double>& xy, const std::vect
 }  // namespace
 
 void recombine_triangles(const std::vector<double>& xy, const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                         double min_jacobian, PolygonList& out) {
+                         const std::vector<std::uint32_t>& part, double min_jacobian, PolygonList& out) {
+  auto part_of = [&](std::uint32_t t) { return part.empty() ? 0u : part[t]; };
   std::vector<char> used(triangles.size(), 0);
-  for (const Candidate& c : candidates(xy, triangles, min_jacobian)) {
+  for (const Candidate& c : candidates(xy, triangles, part, min_jacobian)) {
     if (used[c.t1] || used[c.t2]) continue;
     used[c.t1] = used[c.t2] = 1;
     out.node.insert(out.node.end(), c.quad.begin(), c.quad.end());
     out.offset.push_back(static_cast<std::uint32_t>(out.node.size()));
+    out.part.push_back(part_of(c.t1));
   }
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
+  for (std::uint32_t t = 0; t < triangles.size(); ++t) {
     if (used[t]) continue;
     out.node.insert(out.node.end(), triangles[t].begin(), triangles[t].end());
     out.offset.push_back(static_cast<std::uint32_t>(out.node.size()));
+    out.part.push_back(part_of(t));
   }
 }
 
 std::size_t recombine_band(Mesh& mesh, double min_quad_jacobian) {
   Mesh out;
   out.xy = mesh.xy;
+  out.region_label = mesh.region_label;
   std::vector<std::array<std::uint32_t, 3>> band;
+  std::vector<std::uint32_t> band_region;
   std::vector<std::uint8_t> band_level;
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
     const std::uint32_t* n = mesh.cell_begin(c);
     if (mesh.cell_leaf[c] == kNoLeaf && mesh.cell_size(c) == 3) {
       band.push_back({n[0], n[1], n[2]});
+      band_region.push_back(mesh.cell_region[c]);
       band_level.push_back(mesh.cell_level[c]);
     } else {
-      out.add_cell(n, n + mesh.cell_size(c), mesh.cell_level[c], mesh.cell_leaf[c]);
+      out.add_cell(n, n + mesh.cell_size(c), mesh.cell_level[c], mesh.cell_leaf[c], mesh.cell_region[c]);
     }
   }
   PolygonList cells;
-  recombine_triangles(mesh.xy, band, min_quad_jacobian, cells);
+  recombine_triangles(mesh.xy, band, band_region, min_quad_jacobian, cells);
   const std::uint8_t level = band_level.empty() ? 0 : *std::max_element(band_level.begin(), band_level.end());
   for (std::size_t c = 0; c < cells.size(); ++c)
-    out.add_cell(cells.node.begin() + cells.offset[c], cells.node.begin() + cells.offset[c + 1], level, kNoLeaf);
+    out.add_cell(cells.node.begin() + cells.offset[c], cells.node.begin() + cells.offset[c + 1], level, kNoLeaf,
+                 cells.part[c]);
   mesh = std::move(out);
   return cells.node.size() - 3 * cells.size();
 }

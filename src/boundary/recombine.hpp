@@ -12,17 +12,20 @@ namespace mixquad {
 struct PolygonList {
   std::vector<std::uint32_t> offset{0};
   std::vector<std::uint32_t> node;  // counter-clockwise
+  std::vector<std::uint32_t> part;  // per polygon: the part of its triangles
   std::size_t size() const { return offset.size() - 1; }
 };
 
 // Node i of the triangles is at xy[2i], xy[2i+1]. A pair is merged when the quad's worst
-// corner scaled Jacobian (sine of the corner angle) is at least min_jacobian; each triangle
-// joins at most one quad. Appends quads and the remaining triangles to out.
+// corner scaled Jacobian (sine of the corner angle) is at least min_jacobian and both lie in
+// the same part (part[t] per triangle; all in part 0 when part is empty); each triangle joins
+// at most one quad. Appends quads and the remaining triangles to out.
 void recombine_triangles(const std::vector<double>& xy, const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                         double min_jacobian, PolygonList& out);
+                         const std::vector<std::uint32_t>& part, double min_jacobian, PolygonList& out);
 
-// Replaces the band's triangles (cells with kNoLeaf) by quads where pairs recombine well.
-// Returns the number of quads made.
+// Replaces the band's triangles (cells with kNoLeaf) by quads where pairs recombine well,
+// never across an interface (two triangles of different regions). Returns the number of quads
+// made.
 std::size_t recombine_band(Mesh& mesh, double min_quad_jacobian);
 
 }  // namespace mixquad

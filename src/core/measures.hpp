@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "mixquad/input.hpp"
+#include "mixquad/mesh.hpp"
 
 namespace mixquad {
 
@@ -16,6 +17,17 @@ namespace mixquad {
 inline double corner_angle_deg(const Point2& o, const Point2& a, const Point2& b) {
   const double ux = a.x - o.x, uy = a.y - o.y, vx = b.x - o.x, vy = b.y - o.y;
   return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * (180.0 / 3.14159265358979323846);
+}
+
+// The average of a cell's nodes: inside it, for the convex cells a valid mesh has.
+inline Point2 cell_centroid(const Mesh& m, std::size_t c) {
+  Point2 centroid{0, 0};
+  const std::size_t n = m.cell_size(c);
+  for (std::size_t k = 0; k < n; ++k) {
+    centroid.x += m.xy[2 * m.cell_begin(c)[k]] / double(n);
+    centroid.y += m.xy[2 * m.cell_begin(c)[k] + 1] / double(n);
+  }
+  return centroid;
 }
 
 inline double distance(const Point2& a, const Point2& b) { return std::hypot(b.x - a.x, b.y - a.y); }

@@ -38,7 +38,7 @@ class CgalGeometry final : public Geometry {
   void filter_segments_in_open_box(const Box& box, const std::uint32_t* first,
                                    const std::uint32_t* last,
                                    std::vector<std::uint32_t>& out) const override;
-  bool contains(const Point2& p) const override;
+  std::int32_t region_at(const Point2& p) const override;
   bool on_boundary(const Point2& p) const override { return on_boundary(Point_2(p.x, p.y)); }
   ClosestPoint closest_point(const Point2& p) const override;
   bool meets_convex_polygon(const Point2* polygon, int n, const std::uint32_t* first,
@@ -57,6 +57,9 @@ class CgalGeometry final : public Geometry {
   std::vector<char> included_faces(const InputPolylines& input, const LoopNesting& nesting) const;
   void build_boundary(const InputPolylines& input, const LoopNesting& nesting,
                       const std::vector<char>& included, const FeatureAngles& features);
+  void label_regions(const InputPolylines& input);
+  // The innermost loop around p (of the working loops), -1 for none.
+  int innermost_loop(const Point_2& p, const std::vector<int>& depth) const;
 
   bool segment_meets_box(std::uint32_t s, const Box& box, bool closed) const;
   void filter_segments(const Box& box, const std::uint32_t* first, const std::uint32_t* last, bool closed,
@@ -78,9 +81,9 @@ class CgalGeometry final : public Geometry {
   std::vector<std::uint32_t> loop_offset_;
   std::vector<std::uint32_t> input_vertex_;
   SegmentTree<K> tree_;
-  // Per boundary loop: nesting depth and whether the domain lies inside it.
+  // Per boundary loop: nesting depth and the region just inside it (kNoRegion for a hole).
   std::vector<int> loop_depth_;
-  std::vector<char> loop_encloses_domain_;
+  std::vector<std::int32_t> loop_inside_region_;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -96,6 +99,7 @@ CgalGeometry<K>::CgalGeometry(const InputPolylines& input, Kernel kind,
   const std::vector<char> included = included_faces(input, nesting);
   build_boundary(input, nesting, included, features);
   tree_.build(pts_, next_);
+  label_regions(input);
 }
 
 template <class K>
@@ -262,7 +266,15 @@ std::vector<char> CgalGeometry<K>::included_faces(const InputPolylines& input,
   const std::size_t n = nesting.depth.size();
   std::vector<char> included(n);
   if (input.holes.empty()) {
+    // Without hole points, nested loops alternate between domain and hole, except that a face
+    // holding a region seed is a region.
     for (std::size_t k = 0; k < n; ++k) included[k] = nesting.depth[k] % 2 == 0;
+    for (const RegionSeed& seed : input.region_seeds) {
+      const Point_2 p(seed.point.x, seed.point.y);
+      if (on_boundary(p)) continue;  // refused by label_regions
+      const int innermost = innermost_loop(p, nesting.depth);
+      if (innermost >= 0) included[innermost] = 1;
+    }
     return included;
   }
   // Triangle's rule: a hole point removes the face it lies in, whatever the nesting.
@@ -272,11 +284,7 @@ std::vector<char> CgalGeometry<K>::included_faces(const InputPolylines& input,
     if (on_boundary(p))
       throw InputError(input.file, input.hole_line[h],
                        "hole point " + std::to_string(h + input.index_base) + " lies on the boundary");
-    int innermost = -1;
-    for (const auto& [loop, unused] : loops_around(p)) {
-      (void)unused;
-      if (innermost < 0 || nesting.depth[loop] > nesting.depth[innermost]) innermost = static_cast<int>(loop);
-    }
+    const int innermost = innermost_loop(p, nesting.depth);
     if (innermost >= 0) included[innermost] = 0;
   }
   return included;
@@ -289,27 +297,31 @@ void CgalGeometry<K>::build_boundary(const InputPolylines& input, const LoopNest
   const std::size_t n = included.size();
   Boundary b;
   std::vector<Point_2> pts;
-  std::vector<std::uint32_t> loop_of;
-  std::vector<int> new_index(n, -1);
-  bool any_domain = false;
+  // Each included face is a region, in loop order.
+  std::vector<std::int32_t> region_of_face(n, kNoRegion);
   for (std::size_t k = 0; k < n; ++k) {
-    const bool inner = included[k];
-    const bool outer = nesting.parent[k] >= 0 && included[nesting.parent[k]];
+    if (!included[k]) continue;
+    region_of_face[k] = static_cast<std::int32_t>(b.regions.size());
+    b.regions.push_back(Region{0, 0.0, 0.0, 0});
+  }
+  if (b.regions.empty()) throw InputError(input.file, 0, "the domain is empty (every face is a hole)");
+  std::vector<int> new_index(n, -1);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::int32_t inside = region_of_face[k];
+    const std::int32_t outside = nesting.parent[k] >= 0 ? region_of_face[nesting.parent[k]] : kNoRegion;
     const std::uint32_t first = loop_offset_[k], last = loop_offset_[k + 1];
     const std::string where = "the loop through " + input.vertex_name(input_vertex_[first]);
-    if (inner == outer) {
-      if (inner)
-        throw InputError(input.file, input.loops[k].line,
-                         where + " has the domain on both sides (interior boundaries are not supported)");
+    if (inside == kNoRegion && outside == kNoRegion) {
       warnings_.push_back(input.file + ":" + std::to_string(input.loops[k].line) + ": warning: " + where +
                           " has no domain on either side; it is ignored");
       continue;
     }
-    any_domain = any_domain || inner;
-    // The domain must lie on the left: counter-clockwise around included faces.
+    // The domain must lie on the left: counter-clockwise around included faces (an interface
+    // has its inner region on the left).
     const CGAL::Orientation o = CGAL::orientation_2(pts_.begin() + first, pts_.begin() + last, K());
-    const bool reverse = (o == CGAL::COUNTERCLOCKWISE) != inner;
-    if (reverse && inner && nesting.depth[k] == 0)
+    const bool ccw = inside != kNoRegion;
+    const bool reverse = (o == CGAL::COUNTERCLOCKWISE) != ccw;
+    if (reverse && ccw && nesting.depth[k] == 0)
       warnings_.push_back(input.file + ":" + std::to_string(input.loops[k].line) + ": warning: " + where +
                           " is an outer boundary but runs clockwise; it was re-oriented");
     const auto loop_id = static_cast<std::uint32_t>(b.num_loops());
@@ -322,10 +334,12 @@ void CgalGeometry<K>::build_boundary(const InputPolylines& input, const LoopNest
       b.loop.push_back(loop_id);
     }
     b.loop_offset.push_back(static_cast<std::uint32_t>(b.points.size()));
+    b.left_region.push_back(ccw ? inside : outside);
+    b.right_region.push_back(ccw ? outside : kNoRegion);
+    if (inside != kNoRegion) b.regions[inside].outer_loop = loop_id;
     loop_depth_.push_back(nesting.depth[k]);
-    loop_encloses_domain_.push_back(inner);
+    loop_inside_region_.push_back(inside);
   }
-  if (!any_domain) throw InputError(input.file, 0, "the domain is empty (every face is a hole)");
 
   // Successors, features, extent and area of the oriented boundary.
   const std::size_t m = b.points.size();
@@ -342,7 +356,7 @@ void CgalGeometry<K>::build_boundary(const InputPolylines& input, const LoopNest
       const Point2 &p = b.points[prev], &v = b.points[i], &q = b.points[nxt];
       const double ux = v.x - p.x, uy = v.y - p.y, wx = q.x - v.x, wy = q.y - v.y;
       const double turn = std::atan2(ux * wy - uy * wx, ux * wx + uy * wy) * 180.0 / M_PI;
-      const double angle = 180.0 - turn;  // interior angle on the domain side
+      const double angle = 180.0 - turn;  // interior angle on the left (either side of an interface)
       b.is_feature[i] = angle < features.min_deg || angle > features.max_deg;
       b.xmin = std::min(b.xmin, v.x);
       b.xmax = std::max(b.xmax, v.x);
@@ -351,25 +365,27 @@ void CgalGeometry<K>::build_boundary(const InputPolylines& input, const LoopNest
     }
   }
 
-  // One Polygon_with_holes_2 per face of the domain: an enclosing loop and the loops directly
-  // inside it (clockwise, so of negative area). The domain's area is theirs, on the kernel's
+  // One Polygon_with_holes_2 per region: the loop around it (counter-clockwise) and the loops
+  // directly inside it (clockwise, so of negative area). Its area is theirs, on the kernel's
   // arithmetic (exact on Epeck, rounded once); CGAL sums triangles about each loop's first
   // vertex, so there is no cancellation far from the origin.
-  typename K::FT area = 0;
+  auto polygon = [&](std::uint32_t l, bool counterclockwise) {
+    CGAL::Polygon_2<K> loop(pts.begin() + b.loop_offset[l], pts.begin() + b.loop_offset[l + 1]);
+    if ((loop.orientation() == CGAL::COUNTERCLOCKWISE) != counterclockwise) loop.reverse_orientation();
+    return loop;
+  };
+  typename K::FT total = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    if (new_index[k] < 0 || !included[k]) continue;
-    const std::uint32_t l = new_index[k];
-    CGAL::Polygon_2<K> outer(pts.begin() + b.loop_offset[l], pts.begin() + b.loop_offset[l + 1]);
-    CGAL::Polygon_with_holes_2<K> region(outer);
-    for (std::size_t c = 0; c < n; ++c) {
-      if (nesting.parent[c] != static_cast<int>(k) || new_index[c] < 0) continue;
-      const std::uint32_t h = new_index[c];
-      region.add_hole(CGAL::Polygon_2<K>(pts.begin() + b.loop_offset[h], pts.begin() + b.loop_offset[h + 1]));
-    }
-    area += region.outer_boundary().area();
+    if (region_of_face[k] == kNoRegion) continue;
+    CGAL::Polygon_with_holes_2<K> region(polygon(new_index[k], true));
+    for (std::size_t c = 0; c < n; ++c)
+      if (nesting.parent[c] == static_cast<int>(k)) region.add_hole(polygon(new_index[c], false));
+    typename K::FT area = region.outer_boundary().area();
     for (auto hole = region.holes_begin(); hole != region.holes_end(); ++hole) area += hole->area();
+    b.regions[region_of_face[k]].area = CGAL::to_double(area);
+    total += area;
   }
-  b.area = CGAL::to_double(area);
+  b.area = CGAL::to_double(total);
 
   pts_ = std::move(pts);
   next_ = b.next;
@@ -377,6 +393,33 @@ void CgalGeometry<K>::build_boundary(const InputPolylines& input, const LoopNest
   loop_offset_ = b.loop_offset;
   input_vertex_ = b.input_vertex;
   boundary_ = std::move(b);
+}
+
+// Each seed labels the region it lies in. Seeds in no region are ignored (as Triangle does);
+// two seeds that disagree about one region are an error rather than a silent choice.
+template <class K>
+void CgalGeometry<K>::label_regions(const InputPolylines& input) {
+  std::vector<int> seed_of(boundary_.regions.size(), -1);
+  for (std::size_t i = 0; i < input.region_seeds.size(); ++i) {
+    const RegionSeed& seed = input.region_seeds[i];
+    const std::string name = "region point " + std::to_string(i + input.index_base);
+    if (on_boundary(Point_2(seed.point.x, seed.point.y)))
+      throw InputError(input.file, seed.line, name + " lies on the boundary");
+    const std::int32_t r = region_at(seed.point);
+    if (r == kNoRegion) {
+      warnings_.push_back(input.file + ":" + std::to_string(seed.line) + ": warning: " + name +
+                          " lies outside the domain; it is ignored");
+      continue;
+    }
+    Region& region = boundary_.regions[r];
+    if (seed_of[r] >= 0 && (region.label != seed.label || region.max_area != seed.max_area))
+      throw InputError(input.file, seed.line,
+                       name + " and region point " + std::to_string(seed_of[r] + input.index_base) +
+                           " lie in the same region but give it different attributes");
+    seed_of[r] = static_cast<int>(i);
+    region.label = seed.label;
+    region.max_area = seed.max_area;
+  }
 }
 
 template <class K>
@@ -476,13 +519,19 @@ bool CgalGeometry<K>::meets_convex_polygon(const Point2* polygon, int n, const s
 }
 
 template <class K>
-bool CgalGeometry<K>::contains(const Point2& p) const {
+int CgalGeometry<K>::innermost_loop(const Point_2& p, const std::vector<int>& depth) const {
   int innermost = -1;
-  for (const auto& [loop, unused] : loops_around(Point_2(p.x, p.y))) {
+  for (const auto& [loop, unused] : loops_around(p)) {
     (void)unused;
-    if (innermost < 0 || loop_depth_[loop] > loop_depth_[innermost]) innermost = static_cast<int>(loop);
+    if (innermost < 0 || depth[loop] > depth[innermost]) innermost = static_cast<int>(loop);
   }
-  return innermost >= 0 && loop_encloses_domain_[innermost];
+  return innermost;
+}
+
+template <class K>
+std::int32_t CgalGeometry<K>::region_at(const Point2& p) const {
+  const int innermost = innermost_loop(Point_2(p.x, p.y), loop_depth_);
+  return innermost >= 0 ? loop_inside_region_[innermost] : kNoRegion;
 }
 
 }  // namespace mixquad

@@ -20,7 +20,21 @@
 
 namespace mixquad {
 
-// The validated, oriented domain boundary: every loop has the domain on its left.
+// No region: outside the domain.
+constexpr std::int32_t kNoRegion = -1;
+
+// One region of the domain: a face of the loops' nesting (the inside of a loop, minus the loops
+// directly inside it) that is not a hole. Regions are numbered in loop order.
+struct Region {
+  std::int32_t label = 0;     // its seed's label (Triangle's regional attribute), 0 without one
+  double max_area = 0.0;      // its seed's element area bound, 0 for none
+  double area = 0.0;
+  std::uint32_t outer_loop = 0;  // the loop around it
+};
+
+// The validated, oriented domain boundary. Every loop has the domain on its left; an
+// interface (a loop with the domain on both sides, between two regions) runs counter-clockwise,
+// its inner region on the left.
 struct Boundary {
   std::vector<Point2> points;               // loop vertices, loop after loop
   std::vector<std::uint32_t> loop_offset{0};  // loop k: points[loop_offset[k] .. loop_offset[k+1])
@@ -30,11 +44,19 @@ struct Boundary {
   std::vector<std::uint32_t> input_vertex;  // per point: index in the input file
   double xmin = 0, ymin = 0, xmax = 0, ymax = 0;
   double area = 0;                          // domain area
+  std::vector<Region> regions;              // at least one
+  std::vector<std::int32_t> left_region;    // per loop: the region on its left
+  std::vector<std::int32_t> right_region;   // per loop: the region on its right, kNoRegion but for interfaces
   // The smallest distance from a loop vertex to a segment not incident to it, where that is
   // below 1e-6 of the diagonal (as meshcheck.py measures it); infinity otherwise.
   double min_separation = std::numeric_limits<double>::infinity();
 
   std::size_t num_loops() const { return loop_offset.size() - 1; }
+  bool is_interface(std::uint32_t loop) const { return right_region[loop] != kNoRegion; }
+  // The loops the domain lies on one side of: those the mesh's boundary edges must follow.
+  std::size_t num_outer_loops() const {
+    return static_cast<std::size_t>(std::count(right_region.begin(), right_region.end(), kNoRegion));
+  }
   // Segment s runs from points[s] to its loop successor; segments and points share indices.
   std::size_t num_segments() const { return points.size(); }
   std::uint32_t segment_end(std::uint32_t s) const { return next[s]; }
@@ -91,8 +113,10 @@ class Geometry {
   virtual void filter_segments_meeting_closed_box(const Box& box, const std::uint32_t* first,
                                                   const std::uint32_t* last,
                                                   std::vector<std::uint32_t>& out) const = 0;
+  // The region p lies in, kNoRegion outside the domain; p must not lie on the boundary.
+  virtual std::int32_t region_at(const Point2& p) const = 0;
   // Whether p lies in the domain; p must not lie on the boundary.
-  virtual bool contains(const Point2& p) const = 0;
+  bool contains(const Point2& p) const { return region_at(p) != kNoRegion; }
   // Whether p lies exactly on a boundary segment.
   virtual bool on_boundary(const Point2& p) const = 0;
   // The boundary point nearest to p (AABB tree search; the point is constructed, so it is
@@ -135,8 +159,9 @@ std::unique_ptr<RefinementShape> make_drawing_shape_fast(const std::vector<std::
 std::unique_ptr<RefinementShape> make_drawing_shape_epick(const std::vector<std::array<Point2, 2>>& segments);
 std::unique_ptr<RefinementShape> make_drawing_shape_epeck(const std::vector<std::array<Point2, 2>>& segments);
 
-// Validates the input (self-intersection, crossing or touching loops, hole points, empty
-// domain; InputError on failure), orients the loops, detects features and builds the queries.
+// Validates the input (self-intersection, crossing or touching loops, hole points, region
+// seeds, empty domain; InputError on failure), orients the loops, labels the regions, detects
+// features and builds the queries.
 std::unique_ptr<Geometry> make_geometry(const InputPolylines& input, Kernel kernel,
                                         const FeatureAngles& features);
 

@@ -6,7 +6,9 @@ namespace mixquad {
 namespace {
 
 bool same_boundary(const Boundary& a, const Boundary& b) {
-  if (a.points.size() != b.points.size() || a.next != b.next || a.loop_offset != b.loop_offset) return false;
+  if (a.points.size() != b.points.size() || a.next != b.next || a.loop_offset != b.loop_offset ||
+      a.left_region != b.left_region || a.right_region != b.right_region)
+    return false;
   for (std::size_t i = 0; i < a.points.size(); ++i)
     if (a.points[i].x != b.points[i].x || a.points[i].y != b.points[i].y) return false;
   return true;
@@ -82,9 +84,9 @@ void VerifyingGeometry::compare_filter(const char* query, Filter filter, const B
   count(query, std::equal(out.begin() + static_cast<std::ptrdiff_t>(begin), out.end(), scratch_.begin(), scratch_.end()));
 }
 
-bool VerifyingGeometry::contains(const Point2& p) const {
-  const bool answer = chosen_.contains(p);
-  if (exact_) count("point in domain", answer == exact_->contains(p));
+std::int32_t VerifyingGeometry::region_at(const Point2& p) const {
+  const std::int32_t answer = chosen_.region_at(p);
+  if (exact_) count("point in domain", answer == exact_->region_at(p));
   return answer;
 }
 

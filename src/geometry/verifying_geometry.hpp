@@ -37,7 +37,7 @@ class VerifyingGeometry final : public Geometry {
                                    std::vector<std::uint32_t>& out) const override;
   void filter_segments_meeting_closed_box(const Box& box, const std::uint32_t* first, const std::uint32_t* last,
                                           std::vector<std::uint32_t>& out) const override;
-  bool contains(const Point2& p) const override;
+  std::int32_t region_at(const Point2& p) const override;
   bool on_boundary(const Point2& p) const override;
   ClosestPoint closest_point(const Point2& p) const override { return chosen_.closest_point(p); }
   bool meets_convex_polygon(const Point2* polygon, int n, const std::uint32_t* first,

@@ -1,6 +1,7 @@
 // Gmsh MSH ASCII writers, versions 2.2 and 4.1. Node tags are node index + 1 and element tags
 // cell index + 1 in both, so $ElementData rows name the same cells in either version.
 #include <algorithm>
+#include <cstdint>
 #include <numeric>
 #include <vector>
 
@@ -10,9 +11,33 @@
 namespace mixquad {
 namespace {
 
-// The one surface every node and element belongs to: elementary entity 1, physical group 1.
-constexpr int kSurfaceTag = 1;
-constexpr int kPhysicalTag = 1;
+// Each region is a surface (elementary entity region + 1) in the physical group of its label.
+// Group tags must be positive: they are the labels where every label is, and otherwise the
+// labels shifted to start at 1; $PhysicalNames names each group "region <label>". A mesh of
+// one unlabelled region is one surface in group 1, with no names.
+int surface_tag(std::uint32_t region) { return static_cast<int>(region) + 1; }
+
+struct PhysicalGroups {
+  int shift = 0;                      // group tag = label + shift
+  std::vector<std::int32_t> labels;   // distinct, sorted
+  int tag(std::int32_t label) const { return label + shift; }
+};
+
+PhysicalGroups physical_groups(const Mesh& mesh) {
+  PhysicalGroups groups;
+  groups.labels = mesh.region_label;
+  std::sort(groups.labels.begin(), groups.labels.end());
+  groups.labels.erase(std::unique(groups.labels.begin(), groups.labels.end()), groups.labels.end());
+  groups.shift = groups.labels.front() >= 1 ? 0 : 1 - groups.labels.front();
+  return groups;
+}
+
+void write_physical_names(const Mesh& mesh, const PhysicalGroups& groups, detail::OutputFile& out) {
+  if (!mesh.has_regions()) return;
+  out << "$PhysicalNames\n" << groups.labels.size() << '\n';
+  for (const std::int32_t label : groups.labels) out << "2 " << groups.tag(label) << " \"region " << label << "\"\n";
+  out << "$EndPhysicalNames\n";
+}
 
 // Gmsh element types: 2 is the 3-node triangle, 3 the 4-node quadrangle.
 int gmsh_element_type(CellType type) { return type == CellType::Triangle ? 2 : 3; }
@@ -57,7 +82,7 @@ std::vector<std::size_t> cells_of_type(const Mesh& mesh, CellType type) {
   return cells;
 }
 
-void write_entities(const Mesh& mesh, detail::OutputFile& out) {
+void write_entities(const Mesh& mesh, const PhysicalGroups& groups, detail::OutputFile& out) {
   double lo[2] = {0.0, 0.0}, hi[2] = {0.0, 0.0};
   if (mesh.num_nodes() > 0) {
     for (int d = 0; d < 2; ++d) lo[d] = hi[d] = mesh.xy[d];
@@ -66,11 +91,13 @@ void write_entities(const Mesh& mesh, detail::OutputFile& out) {
       hi[i % 2] = std::max(hi[i % 2], mesh.xy[i]);
     }
   }
-  // No points, curves or volumes; one surface with its bounding box, one physical tag and no
-  // bounding curves.
-  out << "$Entities\n0 0 1 0\n"
-      << kSurfaceTag << ' ' << lo[0] << ' ' << lo[1] << " 0 " << hi[0] << ' ' << hi[1] << " 0 1 "
-      << kPhysicalTag << " 0\n$EndEntities\n";
+  // No points, curves or volumes; one surface per region, each with the mesh's bounding box,
+  // its physical tag and no bounding curves.
+  out << "$Entities\n0 0 " << mesh.num_regions() << " 0\n";
+  for (std::uint32_t r = 0; r < mesh.num_regions(); ++r)
+    out << surface_tag(r) << ' ' << lo[0] << ' ' << lo[1] << " 0 " << hi[0] << ' ' << hi[1] << " 0 1 "
+        << groups.tag(mesh.region_label[r]) << " 0\n";
+  out << "$EndEntities\n";
 }
 
 // One block on the surface: all node tags, then all coordinates.
@@ -81,26 +108,30 @@ void write_nodes41(const Mesh& mesh, detail::OutputFile& out) {
     out << "0 0 0 0\n$EndNodes\n";
     return;
   }
-  out << "1 " << n << " 1 " << n << '\n' << "2 " << kSurfaceTag << " 0 " << n << '\n';
+  // Every node in the first surface's block: elements refer to nodes by tag, whatever block
+  // holds them.
+  out << "1 " << n << " 1 " << n << '\n' << "2 " << surface_tag(0) << " 0 " << n << '\n';
   for (std::size_t i = 0; i < n; ++i) out << i + 1 << '\n';
   for (std::size_t i = 0; i < n; ++i) write_coordinates(mesh, i, out);
   out << "$EndNodes\n";
 }
 
-// One block per element type present (a block holds one type), triangles first; returns the
-// cells in the order written.
+// One block per region and element type present (a block holds one type of one surface),
+// triangles first in each region; returns the cells in the order written.
 std::vector<std::size_t> write_elements41(const Mesh& mesh, detail::OutputFile& out) {
-  std::vector<std::vector<std::size_t>> blocks;
-  for (CellType type : {CellType::Triangle, CellType::Quad}) {
-    std::vector<std::size_t> cells = cells_of_type(mesh, type);
-    if (!cells.empty()) blocks.push_back(std::move(cells));
-  }
+  std::vector<std::vector<std::size_t>> blocks(2 * mesh.num_regions());
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c)
+    blocks[2 * mesh.cell_region[c] + (mesh.cell_type(c) == CellType::Triangle ? 0 : 1)].push_back(c);
+  const auto written = static_cast<std::size_t>(
+      std::count_if(blocks.begin(), blocks.end(), [](const std::vector<std::size_t>& b) { return !b.empty(); }));
   const std::size_t m = mesh.num_cells();
-  out << "$Elements\n" << blocks.size() << ' ' << m << ' ' << (m ? 1 : 0) << ' ' << m << '\n';
+  out << "$Elements\n" << written << ' ' << m << ' ' << (m ? 1 : 0) << ' ' << m << '\n';
   std::vector<std::size_t> order;
-  for (const std::vector<std::size_t>& cells : blocks) {
-    out << "2 " << kSurfaceTag << ' ' << gmsh_element_type(mesh.cell_type(cells[0])) << ' '
-        << cells.size() << '\n';
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    const std::vector<std::size_t>& cells = blocks[k];
+    if (cells.empty()) continue;
+    out << "2 " << surface_tag(static_cast<std::uint32_t>(k / 2)) << ' ' << gmsh_element_type(mesh.cell_type(cells[0]))
+        << ' ' << cells.size() << '\n';
     for (std::size_t c : cells) {
       out << c + 1;
       write_element_nodes(mesh, c, out);
@@ -118,6 +149,8 @@ void write_gmsh22(const Mesh& mesh, const std::string& path, const CellQualityDa
   detail::require_matching_quality(mesh, quality, path);
   detail::OutputFile out(path);
   write_header(out, "2.2");
+  const PhysicalGroups groups = physical_groups(mesh);
+  write_physical_names(mesh, groups, out);
   out << "$Nodes\n" << mesh.num_nodes() << '\n';
   for (std::size_t i = 0; i < mesh.num_nodes(); ++i) {
     out << i + 1 << ' ';
@@ -126,8 +159,8 @@ void write_gmsh22(const Mesh& mesh, const std::string& path, const CellQualityDa
   out << "$EndNodes\n$Elements\n" << mesh.num_cells() << '\n';
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
     // tag, type, 2 tags (physical, elementary), nodes
-    out << c + 1 << ' ' << gmsh_element_type(mesh.cell_type(c)) << " 2 " << kPhysicalTag << ' '
-        << kSurfaceTag;
+    out << c + 1 << ' ' << gmsh_element_type(mesh.cell_type(c)) << " 2 " << groups.tag(mesh.cell_label(c)) << ' '
+        << surface_tag(mesh.cell_region[c]);
     write_element_nodes(mesh, c, out);
   }
   out << "$EndElements\n";
@@ -144,7 +177,9 @@ void write_gmsh41(const Mesh& mesh, const std::string& path, const CellQualityDa
   detail::require_matching_quality(mesh, quality, path);
   detail::OutputFile out(path);
   write_header(out, "4.1");
-  write_entities(mesh, out);
+  const PhysicalGroups groups = physical_groups(mesh);
+  write_physical_names(mesh, groups, out);
+  write_entities(mesh, groups, out);
   write_nodes41(mesh, out);
   const std::vector<std::size_t> order = write_elements41(mesh, out);
   if (quality) write_quality(*quality, order, out);

@@ -7,7 +7,7 @@ namespace mixquad {
 namespace {
 
 // One section per element type, omitted when empty: each line lists the 1-based nodes, then
-// the element's reference, here its quadtree level.
+// the element's reference: its region label where the mesh has regions, else its quadtree level.
 void write_section(const Mesh& mesh, CellType type, const char* keyword, detail::OutputFile& out) {
   std::size_t count = 0;
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) count += mesh.cell_type(c) == type;
@@ -16,7 +16,7 @@ void write_section(const Mesh& mesh, CellType type, const char* keyword, detail:
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
     if (mesh.cell_type(c) != type) continue;
     for (std::size_t k = 0; k < mesh.cell_size(c); ++k) out << mesh.cell_begin(c)[k] + 1 << ' ';
-    out << int{mesh.cell_level[c]} << '\n';
+    out << (mesh.has_regions() ? mesh.cell_label(c) : int{mesh.cell_level[c]}) << '\n';
   }
 }
 

@@ -1,4 +1,6 @@
 // Triangle .poly reader (https://www.cs.cmu.edu/~quake/triangle.poly.html).
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -129,9 +131,10 @@ void read_holes(TextLines& text, InputPolylines& input) {
   }
 }
 
-// Regional attributes and area constraints mean nothing to a quadtree mesher: they are
-// checked for well-formedness only, so that a malformed file is not half understood.
-void skip_regions(TextLines& text) {
+// Regional attributes label the face their point lies in; Triangle writes them as reals, and
+// a label must be a whole number (it becomes a physical tag). A maximum area of zero or less
+// means no bound, as in Triangle.
+void read_regions(TextLines& text, InputPolylines& input) {
   const DataLine header = text.take();
   text.expect_fields(header, 1, "regional attribute header", "<#regions>");
   const std::uint64_t count = text.count(header, 0, "regional attributes");
@@ -144,10 +147,16 @@ void skip_regions(TextLines& text) {
                        "<index> <x> <y> <attribute> [<maximum area>]");
     }
     check_numbering(text, line, i, numbering, "region", "region index");
-    text.coordinate(line, 1, "x");
-    text.coordinate(line, 2, "y");
-    text.real(line, 3, "regional attribute");
-    if (line.size == 5) text.real(line, 4, "maximum area");
+    RegionSeed seed;
+    seed.point = {text.coordinate(line, 1, "x"), text.coordinate(line, 2, "y")};
+    const double label = text.real(line, 3, "regional attribute");
+    if (label != std::floor(label) || std::abs(label) > 1e9)
+      text.fail(line.number, "regional attribute " + std::string(line[3]) +
+                                 " is not a whole number of at most 1e9 (it labels the region's elements)");
+    seed.label = static_cast<std::int32_t>(label);
+    if (line.size == 5) seed.max_area = std::max(0.0, text.real(line, 4, "maximum area"));
+    seed.line = line.number;
+    input.region_seeds.push_back(seed);
   }
 }
 
@@ -160,7 +169,7 @@ InputPolylines read_poly(const std::string& path) {
   read_vertices(text, input);
   read_segments(text, input);
   if (!text.at_end()) read_holes(text, input);  // a missing hole section means no holes
-  if (!text.at_end()) skip_regions(text);
+  if (!text.at_end()) read_regions(text, input);
   if (!text.at_end()) {
     const DataLine line = text.peek();
     text.fail(line.number,

@@ -49,13 +49,13 @@ class Frame {
   double scale_ = 1.0;
 };
 
-// One path with a closed subpath per element of the type ("M x y x y ... Z": the pairs
-// after a moveto are implicit linetos).
-void write_elements(const Mesh& mesh, const Frame& frame, CellType type, const char* fill,
+// One path with a closed subpath per element of the type in the region label ("M x y x y ...
+// Z": the pairs after a moveto are implicit linetos).
+void write_elements(const Mesh& mesh, const Frame& frame, CellType type, std::int32_t label, const char* fill,
                     std::ostream& out) {
   bool open = false;
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
-    if (mesh.cell_type(c) != type) continue;
+    if (mesh.cell_type(c) != type || mesh.cell_label(c) != label) continue;
     if (!open) {
       out << "<path fill=\"" << fill << "\" d=\"";
       open = true;
@@ -69,6 +69,22 @@ void write_elements(const Mesh& mesh, const Frame& frame, CellType type, const c
     out << 'Z';
   }
   if (open) out << "\"/>\n";
+}
+
+// A colour per region label (the labels in increasing order take the palette's colours in
+// turn): quads in a light tint, triangles and polygons in a darker one of the same hue.
+void write_regions(const Mesh& mesh, const Frame& frame, std::ostream& out) {
+  static const char* const kQuadTint[] = {"#c6dbef", "#fdd0a2", "#c7e9c0", "#dadaeb", "#fcbba1", "#d9d9d9", "#f2e6a6", "#c7eae5"};
+  static const char* const kTriangleTint[] = {"#6baed6", "#fd8d3c", "#74c476", "#9e9ac8", "#fb6a4a", "#969696", "#d9c23c", "#5ab4ac"};
+  std::vector<std::int32_t> labels = mesh.region_label;
+  std::sort(labels.begin(), labels.end());
+  labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    const std::size_t colour = k % (sizeof kQuadTint / sizeof kQuadTint[0]);
+    write_elements(mesh, frame, CellType::Quad, labels[k], kQuadTint[colour], out);
+    write_elements(mesh, frame, CellType::Triangle, labels[k], kTriangleTint[colour], out);
+    write_elements(mesh, frame, CellType::Polygon, labels[k], kTriangleTint[colour], out);
+  }
 }
 
 // The assembled loops, or the raw segments of an input that was never assembled (the
@@ -107,9 +123,13 @@ void write_svg(const Mesh& mesh, const InputPolylines* input, const std::string&
       << frame.height() << "\" viewBox=\"0 0 " << frame.width() << ' ' << frame.height() << "\">\n";
   out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   out << "<g stroke=\"#444444\" stroke-width=\"0.5\" stroke-linejoin=\"round\">\n";
-  write_elements(mesh, frame, CellType::Quad, "#cfe3f3", out);
-  write_elements(mesh, frame, CellType::Triangle, "#f4c28f", out);
-  write_elements(mesh, frame, CellType::Polygon, "#c7e9c0", out);
+  if (mesh.has_regions()) {
+    write_regions(mesh, frame, out);
+  } else {
+    write_elements(mesh, frame, CellType::Quad, 0, "#cfe3f3", out);
+    write_elements(mesh, frame, CellType::Triangle, 0, "#f4c28f", out);
+    write_elements(mesh, frame, CellType::Polygon, 0, "#c7e9c0", out);
+  }
   out << "</g>\n";
   if (input) write_input(*input, frame, out);
   out << "</svg>\n";

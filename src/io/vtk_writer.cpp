@@ -51,8 +51,15 @@ void write_scalars(detail::OutputFile& out, const char* name, const char* type,
   for (const Value& v : values) out << v << '\n';
 }
 
-void write_legacy_quality(const CellQualityData& q, detail::OutputFile& out) {
-  out << "CELL_DATA " << q.level.size() << '\n';
+// The cell data: the region labels where the mesh has regions, the quality arrays with -q.
+bool has_cell_data(const Mesh& mesh, const CellQualityData* quality) { return quality || mesh.has_regions(); }
+
+void write_legacy_cell_data(const Mesh& mesh, const CellQualityData* quality, detail::OutputFile& out) {
+  if (!has_cell_data(mesh, quality)) return;
+  out << "CELL_DATA " << mesh.num_cells() << '\n';
+  if (mesh.has_regions()) write_scalars(out, "region", "int", mesh.cell_labels());
+  if (!quality) return;
+  const CellQualityData& q = *quality;
   write_scalars(out, "level", "int", q.level);
   write_scalars(out, "type", "int", q.type);
   write_scalars(out, "min_angle", "double", q.min_angle);
@@ -83,12 +90,16 @@ void write_vtu_cells(const Mesh& mesh, detail::OutputFile& out) {
   out << "      </Cells>\n";
 }
 
-void write_vtu_quality(const CellQualityData& q, detail::OutputFile& out) {
+void write_vtu_cell_data(const Mesh& mesh, const CellQualityData* quality, detail::OutputFile& out) {
+  if (!has_cell_data(mesh, quality)) return;
   out << "      <CellData>\n";
-  write_data_array(out, "Int32", "level", q.level);
-  write_data_array(out, "Int32", "type", q.type);
-  write_data_array(out, "Float64", "min_angle", q.min_angle);
-  write_data_array(out, "Float64", "scaled_jacobian", q.scaled_jacobian);
+  if (mesh.has_regions()) write_data_array(out, "Int32", "region", mesh.cell_labels());
+  if (quality) {
+    write_data_array(out, "Int32", "level", quality->level);
+    write_data_array(out, "Int32", "type", quality->type);
+    write_data_array(out, "Float64", "min_angle", quality->min_angle);
+    write_data_array(out, "Float64", "scaled_jacobian", quality->scaled_jacobian);
+  }
   out << "      </CellData>\n";
 }
 
@@ -126,8 +137,11 @@ std::vector<std::uint8_t> cell_types(const Mesh& mesh) {
   return types;
 }
 
-std::vector<VtkArray> quality_arrays(const CellQualityData& q) {
+std::vector<VtkArray> cell_data_arrays(const Mesh& mesh, const CellQualityData* quality) {
   std::vector<VtkArray> arrays;
+  if (mesh.has_regions()) arrays.push_back(make_array("region", "Int32", "int", 1, mesh.cell_labels()));
+  if (!quality) return arrays;
+  const CellQualityData& q = *quality;
   const std::vector<std::int32_t> level(q.level.begin(), q.level.end());
   const std::vector<std::int32_t> type(q.type.begin(), q.type.end());
   arrays.push_back(make_array("level", "Int32", "int", 1, level));
@@ -161,7 +175,7 @@ void write_vtk(const Mesh& mesh, const std::string& path, const CellQualityData*
   out << "POINTS " << mesh.num_nodes() << " double\n";
   write_points(mesh, out);
   write_legacy_cells(mesh, out);
-  if (quality) write_legacy_quality(*quality, out);
+  write_legacy_cell_data(mesh, quality, out);
   out.commit();
 }
 
@@ -178,7 +192,7 @@ void write_vtu(const Mesh& mesh, const std::string& path, const CellQualityData*
   write_points(mesh, out);
   out << "        </DataArray>\n      </Points>\n";
   write_vtu_cells(mesh, out);
-  if (quality) write_vtu_quality(*quality, out);
+  write_vtu_cell_data(mesh, quality, out);
   out << "    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
   out.commit();
 }
@@ -201,9 +215,9 @@ void write_vtk_binary(const Mesh& mesh, const std::string& path, const CellQuali
   const std::vector<std::uint8_t> types = cell_types(mesh);
   out << "CELL_TYPES " << mesh.num_cells() << '\n';
   write_big_endian(make_array("types", "Int32", "int", 1, std::vector<std::int32_t>(types.begin(), types.end())), out);
-  if (quality) {
+  if (has_cell_data(mesh, quality)) {
     out << "CELL_DATA " << mesh.num_cells() << '\n';
-    for (const VtkArray& a : quality_arrays(*quality)) {
+    for (const VtkArray& a : cell_data_arrays(mesh, quality)) {
       out << "SCALARS " << a.name << ' ' << a.legacy_type << " 1\nLOOKUP_TABLE default\n";
       write_big_endian(a, out);
     }
@@ -220,8 +234,7 @@ void write_vtu_binary(const Mesh& mesh, const std::string& path, const CellQuali
   arrays.push_back(make_array("connectivity", "Int64", "", 1, connectivity));
   arrays.push_back(make_array("offsets", "Int64", "", 1, offsets));
   arrays.push_back(make_array("types", "UInt8", "", 1, cell_types(mesh)));
-  if (quality)
-    for (VtkArray& a : quality_arrays(*quality)) arrays.push_back(std::move(a));
+  for (VtkArray& a : cell_data_arrays(mesh, quality)) arrays.push_back(std::move(a));
 
   detail::OutputFile out(path);
   out << "<?xml version=\"1.0\"?>\n"
@@ -241,7 +254,7 @@ void write_vtu_binary(const Mesh& mesh, const std::string& path, const CellQuali
   out << "      </Points>\n      <Cells>\n";
   for (std::size_t k = 1; k < 4; ++k) declare(arrays[k]);
   out << "      </Cells>\n";
-  if (quality) {
+  if (has_cell_data(mesh, quality)) {
     out << "      <CellData>\n";
     for (std::size_t k = 4; k < arrays.size(); ++k) declare(arrays[k]);
     out << "      </CellData>\n";

@@ -19,10 +19,12 @@ namespace {
 
 constexpr double kMaxAreaTolerance = 1e-3;
 
-// Loops formed by the boundary edges (union-find over their nodes), and the nodes that do not
-// have exactly two boundary edges.
-void boundary_loops(const Mesh& m, const std::vector<std::array<std::uint32_t, 2>>& edges, MeshCheckReport& r) {
-  std::vector<std::uint32_t> degree(m.num_nodes(), 0), parent(m.num_nodes());
+// The loops the edges form (union-find over their nodes): visit(node, degree, stands_for_loop)
+// for every node with an edge, where exactly one node of each connected set of edges stands
+// for it.
+template <class Visit>
+void visit_edge_loops(std::size_t num_nodes, const std::vector<std::array<std::uint32_t, 2>>& edges, Visit visit) {
+  std::vector<std::uint32_t> degree(num_nodes, 0), parent(num_nodes);
   std::iota(parent.begin(), parent.end(), 0u);
   auto find = [&](std::uint32_t x) {
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
@@ -33,11 +35,16 @@ void boundary_loops(const Mesh& m, const std::vector<std::array<std::uint32_t, 2
     ++degree[c];
     parent[find(a)] = find(c);
   }
-  for (std::uint32_t n = 0; n < m.num_nodes(); ++n) {
-    if (degree[n] == 0) continue;
-    if (degree[n] != 2) ++r.open_boundary_nodes;
-    if (find(n) == n) ++r.boundary_loops;
-  }
+  for (std::uint32_t n = 0; n < num_nodes; ++n)
+    if (degree[n] != 0) visit(n, degree[n], find(n) == n);
+}
+
+// Loops formed by the boundary edges, and the nodes that do not have exactly two of them.
+void boundary_loops(const Mesh& m, const std::vector<std::array<std::uint32_t, 2>>& edges, MeshCheckReport& r) {
+  visit_edge_loops(m.num_nodes(), edges, [&](std::uint32_t, std::uint32_t degree, bool stands_for_loop) {
+    if (degree != 2) ++r.open_boundary_nodes;
+    if (stands_for_loop) ++r.boundary_loops;
+  });
 }
 
 // Whether a boundary segment passes within `tolerance` of p (a query of the segments near a
@@ -51,20 +58,94 @@ bool near_polyline(const Geometry& g, const Point2& p, double tolerance, std::ve
   return false;
 }
 
+// The mesh with each node split into one copy per region of the cells around it: the copy of
+// node n in region r stands for n as region r's cells see it. Its boundary edges are then the
+// edges around each region (the domain's boundary and both sides of every interface).
+struct RegionSplitMesh {
+  Mesh mesh;
+  std::vector<std::uint32_t> node;    // per copy: the node it copies
+  std::vector<std::uint32_t> region;  // per copy: its region
+};
+
+RegionSplitMesh split_by_region(const Mesh& m) {
+  std::vector<std::uint64_t> keys(m.cell_node.size());
+  for (std::size_t c = 0; c < m.num_cells(); ++c)
+    for (std::uint32_t k = m.cell_offset[c]; k < m.cell_offset[c + 1]; ++k)
+      keys[k] = (std::uint64_t{m.cell_node[k]} << 32) | m.cell_region[c];
+  std::vector<std::uint64_t> copies = keys;
+  std::sort(copies.begin(), copies.end());
+  copies.erase(std::unique(copies.begin(), copies.end()), copies.end());
+  RegionSplitMesh split;
+  split.mesh.cell_offset = m.cell_offset;
+  split.mesh.cell_node.resize(keys.size());
+  for (std::size_t k = 0; k < keys.size(); ++k)
+    split.mesh.cell_node[k] = static_cast<std::uint32_t>(std::lower_bound(copies.begin(), copies.end(), keys[k]) - copies.begin());
+  for (const std::uint64_t key : copies) {
+    split.node.push_back(static_cast<std::uint32_t>(key >> 32));
+    split.region.push_back(static_cast<std::uint32_t>(key));
+    split.mesh.add_node(m.xy[2 * (key >> 32)], m.xy[2 * (key >> 32) + 1]);
+  }
+  return split;
+}
+
+// The regions whose outline is not closed into one loop per input loop around them: around
+// each region, every node must have two edges, and the loops must number as the input loops
+// with the region on one side.
+std::vector<char> misfit_outlines(const RegionSplitMesh& split, const Boundary& b) {
+  const std::vector<std::array<std::uint32_t, 2>> edges = mesh_edges(split.mesh).boundary;
+  std::vector<std::size_t> found(b.regions.size(), 0), expected(b.regions.size(), 0);
+  std::vector<char> open(b.regions.size(), 0);
+  visit_edge_loops(split.node.size(), edges, [&](std::uint32_t n, std::uint32_t degree, bool stands_for_loop) {
+    if (degree != 2) open[split.region[n]] = 1;
+    if (stands_for_loop) ++found[split.region[n]];
+  });
+  for (std::size_t l = 0; l < b.num_loops(); ++l)
+    for (const std::int32_t r : {b.left_region[l], b.right_region[l]})
+      if (r != kNoRegion) ++expected[r];
+  for (std::size_t r = 0; r < b.regions.size(); ++r) open[r] = open[r] || found[r] != expected[r];
+  return open;
+}
+
+double loop_perimeter(const Boundary& b, std::size_t l) {
+  double perimeter = 0;
+  for (std::uint32_t s = b.loop_offset[l]; s < b.loop_offset[l + 1]; ++s)
+    perimeter += distance(b.points[s], b.points[b.next[s]]);
+  return perimeter;
+}
+
+// The area error the boundary-node tolerance allows for a piece of the domain of this area and
+// perimeter: 1e-6, or perimeter x tolerance / area where doubles are that coarse, never above a
+// thousandth (meshcheck.py's coverage tolerance): a shape so few ulps wide that rounding its
+// boundary nodes moves more area is refused rather than meshed that loosely.
+double area_tolerance(double perimeter, double area, double node_tolerance) {
+  return std::clamp(perimeter * node_tolerance / area, MeshCheckReport{}.area_tolerance, kMaxAreaTolerance);
+}
+
 }  // namespace
 
 MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
   const Boundary& b = g.boundary();
   std::vector<std::array<std::uint32_t, 2>> edges;
   MeshCheckReport r = check_mesh(mesh, length_tolerance(b), edges);
-  r.input_loops = b.num_loops();
+  r.input_loops = b.num_outer_loops();
   boundary_loops(mesh, edges, r);
 
-  // Boundary nodes within a few rounding errors of the polyline (they are constructed on it).
-  const double diag = std::hypot(b.xmax - b.xmin, b.ymax - b.ymin);
-  const double tolerance = std::max(1e-10 * diag, 16 * std::numeric_limits<double>::epsilon() * b.largest_coordinate());
+  // Nodes on the boundary or on an interface: on the edges around the regions.
+  const bool several = b.regions.size() > 1;
+  RegionSplitMesh split;
+  std::vector<char> misfit(b.regions.size(), 0);
+  if (several) {
+    split = split_by_region(mesh);
+    misfit = misfit_outlines(split, b);
+  }
   std::vector<char> on_boundary(mesh.num_nodes(), 0);
   for (const auto& [a, c] : edges) on_boundary[a] = on_boundary[c] = 1;
+  if (several)
+    for (const auto& [a, c] : mesh_edges(split.mesh).boundary) on_boundary[split.node[a]] = on_boundary[split.node[c]] = 1;
+
+  // Those nodes within a few rounding errors of the polyline (they are constructed on it).
+  const double diag = std::hypot(b.xmax - b.xmin, b.ymax - b.ymin);
+  const double tolerance = std::max(1e-10 * diag, 16 * std::numeric_limits<double>::epsilon() * b.largest_coordinate());
   std::vector<std::uint32_t> near;
   for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n)
     if (on_boundary[n] && !near_polyline(g, Point2{mesh.xy[2 * n], mesh.xy[2 * n + 1]}, tolerance, near))
@@ -84,30 +165,42 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
   }
   r.missing_features = static_cast<std::size_t>(std::count(found.begin(), found.end(), 0));
 
-  double area = 0;
+  std::vector<double> region_area(b.regions.size(), 0.0);
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
-    area += cell_signed_area(mesh, c);
-    Point2 centroid{0, 0};
-    const std::size_t k = mesh.cell_size(c);
-    for (std::size_t i = 0; i < k; ++i) {
-      centroid.x += mesh.xy[2 * mesh.cell_begin(c)[i]] / double(k);
-      centroid.y += mesh.xy[2 * mesh.cell_begin(c)[i] + 1] / double(k);
+    const double area = cell_signed_area(mesh, c);
+    if (mesh.cell_region[c] >= region_area.size()) {
+      ++r.cells_outside;
+      continue;
     }
-    // Only cells at the boundary can lie outside: with the boundary closed, on the polyline
-    // and one loop per input loop, and the area right, a cell away from it that lay outside
-    // would bring boundary edges of its own, and one covering a hole would close that hole's
-    // loop into interior edges.
+    region_area[mesh.cell_region[c]] += area;
+    // Only cells at the boundary or an interface can lie outside their region: with the
+    // outlines closed, on the polyline and one loop per input loop, and the areas right, a cell
+    // away from them that lay outside would bring edges of its own around the region, and one
+    // covering a hole would close that hole's loop into interior edges.
+    const std::size_t k = mesh.cell_size(c);
     bool at_boundary = false;
     for (std::size_t i = 0; i < k && !at_boundary; ++i) at_boundary = on_boundary[mesh.cell_begin(c)[i]];
-    if (at_boundary && (g.on_boundary(centroid) || !g.contains(centroid))) ++r.cells_outside;
+    if (!at_boundary) continue;
+    const Point2 centroid = cell_centroid(mesh, c);
+    if (g.on_boundary(centroid) || g.region_at(centroid) != static_cast<std::int32_t>(mesh.cell_region[c])) ++r.cells_outside;
   }
+  double area = 0;
+  for (const double a : region_area) area += a;
   r.area_error = std::abs(area - b.area) / b.area;
   double perimeter = 0;
-  for (std::uint32_t s = 0; s < b.num_segments(); ++s)
-    perimeter += std::hypot(b.points[b.next[s]].x - b.points[s].x, b.points[b.next[s]].y - b.points[s].y);
-  // Never above a thousandth (meshcheck.py's coverage tolerance): a shape so few ulps wide that
-  // rounding its boundary nodes moves more area is refused rather than meshed that loosely.
-  r.area_tolerance = std::clamp(perimeter * tolerance / b.area, r.area_tolerance, kMaxAreaTolerance);
+  for (std::size_t l = 0; l < b.num_loops(); ++l) perimeter += loop_perimeter(b, l);
+  r.area_tolerance = area_tolerance(perimeter, b.area, tolerance);
+  if (several) {
+    std::vector<double> region_perimeter(b.regions.size(), 0.0);
+    for (std::size_t l = 0; l < b.num_loops(); ++l)
+      for (const std::int32_t side : {b.left_region[l], b.right_region[l]})
+        if (side != kNoRegion) region_perimeter[side] += loop_perimeter(b, l);
+    for (std::size_t k = 0; k < b.regions.size(); ++k) {
+      const double a = b.regions[k].area;
+      if (std::abs(region_area[k] - a) / a > area_tolerance(region_perimeter[k], a, tolerance)) misfit[k] = 1;
+    }
+    r.misfit_regions = static_cast<std::size_t>(std::count(misfit.begin(), misfit.end(), 1));
+  }
   return r;
 }
 

@@ -163,7 +163,11 @@ std::string MeshCheckReport::problems() const {
   item("nodes_off_boundary", nodes_off_boundary);
   item("missing_features", missing_features);
   item("cells_outside", cells_outside);
-  if (area_error > area_tolerance) s << sep << "area_error=" << area_error;
+  if (area_error > area_tolerance) {
+    s << sep << "area_error=" << area_error;
+    sep = " ";
+  }
+  item("misfit_regions", misfit_regions);
   return s.str();
 }
 

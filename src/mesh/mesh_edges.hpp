@@ -21,6 +21,15 @@ struct MeshEdges {
 // bucketed by their lower node, and each bucket holds a handful.
 MeshEdges mesh_edges(const Mesh& mesh, const std::vector<char>* keep = nullptr);
 
+// An edge two cells share (exactly two), with the nodes it joins.
+struct SharedEdge {
+  std::array<std::uint32_t, 2> cells;
+  std::array<std::uint32_t, 2> nodes;
+};
+// The edges that exactly two of the cells c with keep[c] share (every cell when keep is null),
+// in the same linear time.
+std::vector<SharedEdge> shared_edges(const Mesh& mesh, const std::vector<char>* keep = nullptr);
+
 // check_mesh, handing out the boundary edges it found too (check_fitted_mesh goes on with them).
 MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, std::vector<std::array<std::uint32_t, 2>>& boundary);
 

@@ -12,7 +12,7 @@
 namespace mixquad {
 namespace {
 
-// The wedge of an input vertex whose angle on the domain side is below twice the floor: the
+// The wedge of an input vertex whose angle on a domain side is below twice the floor: the
 // triangle it makes with its two neighbours, and that angle.
 struct SmallInputAngle {
   Point2 vertex, prev, next;
@@ -30,6 +30,8 @@ std::vector<SmallInputAngle> small_input_angles(const Boundary& b) {
     double angle = std::atan2(p.y - o.y, p.x - o.x) - std::atan2(n.y - o.y, n.x - o.x);
     angle = std::fmod(angle * 180.0 / M_PI + 720.0, 360.0);
     if (angle < 2 * kFloorAngleDeg) out.push_back({o, p, n, angle});
+    // An interface has a region on its right too, where the angle is the rest of the turn.
+    if (b.is_interface(b.loop[v]) && 360.0 - angle < 2 * kFloorAngleDeg) out.push_back({o, n, p, 360.0 - angle});
   }
   return out;
 }

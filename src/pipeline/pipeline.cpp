@@ -12,6 +12,7 @@
 #include <string>
 
 #include "balance/balance.hpp"
+#include "core/measures.hpp"
 #include "boundary/boundary_fit.hpp"
 #include "boundary/recombine.hpp"
 #include "conform/conform.hpp"
@@ -132,13 +133,7 @@ std::vector<std::unique_ptr<LevelRequest>> all_level_requests(const Options& opt
 // its centroid.
 std::uint32_t element_leaf(const Quadtree& tree, const Mesh& mesh, std::size_t c) {
   if (mesh.cell_leaf[c] != kNoLeaf) return mesh.cell_leaf[c];
-  double x = 0, y = 0;
-  const std::size_t n = mesh.cell_size(c);
-  for (std::size_t k = 0; k < n; ++k) {
-    x += mesh.xy[2 * mesh.cell_begin(c)[k]] / n;
-    y += mesh.xy[2 * mesh.cell_begin(c)[k] + 1] / n;
-  }
-  const std::int64_t leaf = tree.leaf_at(Point2{x, y});
+  const std::int64_t leaf = tree.leaf_at(cell_centroid(mesh, c));
   if (leaf < 0) throw std::logic_error("a mesh element lies in no quadtree leaf");
   return static_cast<std::uint32_t>(leaf);
 }

@@ -23,10 +23,19 @@ void classify_children(const Quadtree& tree, std::size_t leaf, const Geometry& g
     if (parent.location == Location::Crossing) {
       geometry.filter_segments_in_open_box(tree.lattice.box(c), first, last, out.segs);
       c.location = out.segs.size() > begin ? Location::Crossing : classify_empty(tree.lattice, c, geometry);
+      if (c.location == Location::Inside) {
+        // A segment may touch the child along the parent's side without crossing the parent,
+        // so the parent's list does not have it: the child asks the segment tree.
+        out.near.clear();
+        geometry.segments_near_box(tree.lattice.box(c), out.near);
+        geometry.filter_segments_meeting_closed_box(tree.lattice.box(c), out.near.data(),
+                                                    out.near.data() + out.near.size(), out.segs);
+      }
+    } else if (first != last) {
+      // An inside parent's list is every segment touching it, so also those touching c.
+      geometry.filter_segments_meeting_closed_box(tree.lattice.box(c), first, last, out.segs);
     }
     if (c.location == Location::Outside) continue;
-    if (c.location == Location::Inside && first != last)
-      geometry.filter_segments_meeting_closed_box(tree.lattice.box(c), first, last, out.segs);
     out.child[out.count++] = ClassifiedChild{c, begin, static_cast<std::uint32_t>(out.segs.size())};
   }
 }

@@ -24,6 +24,7 @@ struct ChildBuffer {
   ClassifiedChild child[4];
   int count = 0;  // children kept (not outside), in Morton order
   std::vector<std::uint32_t> segs;
+  std::vector<std::uint32_t> near;  // scratch: candidates from the segment tree
 };
 
 // Classifies the four children of leaf `leaf` of `tree`; outside children are dropped.

@@ -57,7 +57,7 @@ TEST_P(BalanceCase, MatchesBruteForceAndIsIdempotent) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Gradients, BalanceCase,
-                         ::testing::Combine(::testing::Values(0.3, 0.4372, 0.61), ::testing::Values(4, 6, 7)));
+                         ::testing::Combine(::testing::Values(0.3, 0.4372, 0.61), ::testing::Values(5, 6, 7)));
 
 }  // namespace
 }  // namespace mixquad

@@ -49,17 +49,26 @@ TEST(ConstrainedTriangulation, ConstraintsSeparateRegions) {
 TEST(Recombine, TwoRightTrianglesBecomeASquare) {
   const std::vector<double> xy{0, 0, 1, 0, 1, 1, 0, 1};
   PolygonList out;
-  recombine_triangles(xy, {{0, 1, 2}, {0, 2, 3}}, 0.4, out);
+  recombine_triangles(xy, {{0, 1, 2}, {0, 2, 3}}, {}, 0.4, out);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out.offset[1], 4u);
   EXPECT_NEAR(worst_corner_sine(xy.data(), out.node.data(), 4), 1.0, 1e-12);
+}
+
+TEST(Recombine, NeverPairsTrianglesOfDifferentParts) {
+  // The square's two halves lie in two regions: its diagonal is an interface.
+  const std::vector<double> xy{0, 0, 1, 0, 1, 1, 0, 1};
+  PolygonList out;
+  recombine_triangles(xy, {{0, 1, 2}, {0, 2, 3}}, {4, 7}, 0.4, out);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out.part, (std::vector<std::uint32_t>{4, 7}));
 }
 
 TEST(Recombine, RefusesANonConvexQuad) {
   // The union of these two triangles has a reflex corner at node 2.
   const std::vector<double> xy{0, 0, 2, 0, 1, 0.2, 1, 2};
   PolygonList out;
-  recombine_triangles(xy, {{0, 1, 2}, {0, 2, 3}}, 0.1, out);
+  recombine_triangles(xy, {{0, 1, 2}, {0, 2, 3}}, {}, 0.1, out);
   EXPECT_EQ(out.size(), 2u);
 }
 

@@ -54,9 +54,20 @@ TEST_P(GeometryOnKernel, IslandInsideAHoleIsPartOfTheDomain) {
 
 TEST_P(GeometryOnKernel, HolePointsFollowTrianglesRule) {
   // The inner square has no hole point: with hole points given it stays part of the domain,
-  // so its loop has the domain on both sides, which mixquad refuses.
-  const auto in = make_input({square(0, 0, 10), square(2, 2, 2), square(6, 6, 2)}, {{7, 7}});
-  EXPECT_NE(error_of(in).find("domain on both sides"), std::string::npos);
+  // so its loop has the domain on both sides: an interface between two regions.
+  auto regions = build(make_input({square(0, 0, 10), square(2, 2, 2), square(6, 6, 2)}, {{7, 7}}));
+  EXPECT_TRUE(regions->contains({3, 3}));
+  EXPECT_FALSE(regions->contains({7, 7}));
+  const Boundary& b = regions->boundary();
+  ASSERT_EQ(b.regions.size(), 2u);
+  EXPECT_DOUBLE_EQ(b.regions[0].area, 100 - 4 - 4);
+  EXPECT_DOUBLE_EQ(b.regions[1].area, 4);
+  EXPECT_DOUBLE_EQ(b.area, 96);
+  EXPECT_EQ(regions->region_at({3, 3}), 1);
+  EXPECT_EQ(regions->region_at({1, 1}), 0);
+  EXPECT_EQ(b.num_outer_loops(), 2u);
+  ASSERT_EQ(b.num_loops(), 3u);
+  EXPECT_TRUE(b.is_interface(1));
   // A hole point in each inner loop carves both.
   auto g = build(make_input({square(0, 0, 10), square(2, 2, 2), square(6, 6, 2)}, {{3, 3}, {7, 7}}));
   EXPECT_FALSE(g->contains({3, 3}));

@@ -22,6 +22,8 @@ import sys
 import shapely.geometry
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "tests", "regions"))
+from check_regions import read_poly  # noqa: E402  (the one .poly reader of the region tools)
 OUT = os.path.join(HERE, "..", "data", "regions")
 
 
@@ -80,33 +82,9 @@ def squares_in_square():
                loops, [], seeds)
 
 
-def read_poly(path):
-    rows = [l.split("#")[0].split() for l in open(path)]
-    rows = [r for r in rows if r]
-    nv = int(rows[0][0])
-    pts = {int(r[0]): (float(r[1]), float(r[2])) for r in rows[1:1 + nv]}
-    ns = int(rows[1 + nv][0])
-    segs = [(int(r[1]), int(r[2])) for r in rows[2 + nv:2 + nv + ns]]
-    nh = int(rows[2 + nv + ns][0])
-    holes = [(float(r[1]), float(r[2])) for r in rows[3 + nv + ns:3 + nv + ns + nh]]
-    # Loops in file order: follow each segment chain.
-    succ = dict(segs)
-    seen, loops = set(), []
-    for a, _ in segs:
-        if a in seen:
-            continue
-        loop, v = [], a
-        while v not in seen:
-            seen.add(v)
-            loop.append(pts[v])
-            v = succ[v]
-        loops.append(loop)
-    return loops, holes
-
-
 def rotor_bars(shared):
     src = os.path.join(shared, "data", "corpus", "classic_gmsh_machine_rotor.poly")
-    loops, holes = read_poly(src)
+    loops, holes, _ = read_poly(src)
     outer = max(loops, key=lambda l: shapely.geometry.Polygon(l).area)
     slots = [l for l in loops if l is not outer]
     iron = shapely.geometry.Polygon(outer, slots).representative_point()

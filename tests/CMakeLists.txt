@@ -13,6 +13,7 @@ add_executable(mixquad_tests
   pipeline/test_pipeline.cpp
   boundary/test_guarantee_matrix.cpp
   boundary/test_band_parts.cpp
+  boundary/test_regions.cpp
   refine/test_refinement_modes.cpp
   property/test_random_domains.cpp
   robustness/test_robustness.cpp
@@ -41,6 +42,14 @@ add_test(NAME meshcheck_guarantee_matrix
           bash ${CMAKE_CURRENT_SOURCE_DIR}/boundary/meshcheck_matrix.sh ${PROJECT_SOURCE_DIR}
           "-s 4" "-s 8" "-a 4 -s 8")
 set_tests_properties(meshcheck_guarantee_matrix PROPERTIES TIMEOUT 1500 SKIP_RETURN_CODE 77)
+
+# Each region of each multi-region input (data/regions) judged by meshcheck.py on its own: the
+# region's cells against the region's part of the domain, found from the loops and seeds
+# independently of mixquad (skipped without ../shared, shapely or meshio).
+add_test(NAME regions_meshcheck
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regions/check_regions.py $<TARGET_FILE:mixquad_cli>
+          ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/../shared)
+set_tests_properties(regions_meshcheck PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 
 # Every output format through its external readers (meshio, Gmsh, where installed), every
 # refinement mode and re-meshing from the command line, and the bad refinement inputs.

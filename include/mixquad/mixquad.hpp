@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -26,6 +27,14 @@ namespace mixquad {
 
 class Geometry;
 
+// One region of a domain: a face of its loops that is not a hole (Mesh::cell_region indexes
+// them in this order).
+struct DomainRegion {
+  std::int32_t label = 0;   // its seed's label, 0 without one
+  double area = 0.0;
+  double max_area = 0.0;    // its seed's element area bound, 0 for none
+};
+
 // A validated input domain, immutable once built. Throws InputError for any bad input.
 class Domain {
  public:
@@ -41,6 +50,8 @@ class Domain {
   std::size_t num_vertices() const;  // boundary vertices
   std::size_t num_features() const;
   double area() const;
+  std::vector<DomainRegion> regions() const;
+  std::size_t num_interfaces() const;  // loops with the domain on both sides
   const Geometry& geometry() const;  // internal use
 
  private:

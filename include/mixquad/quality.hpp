@@ -22,6 +22,7 @@ double cell_scaled_jacobian(const Mesh& mesh, std::size_t cell);
 // The mesh's quality summary, as --report prints it.
 struct QualityReport {
   std::size_t quads = 0, triangles = 0, polygons = 0;
+  double area = 0;                        // of the cells
   double min_angle = 180, max_angle = 0;  // degrees, over all cells
   double min_jacobian = 1;                // over all cells
   double min_quad_jacobian = 1;           // over quads
@@ -30,7 +31,11 @@ struct QualityReport {
 };
 
 QualityReport quality_report(const Mesh& mesh);
+// The same over the cells of one region label (every cell when label is null).
+QualityReport quality_report(const Mesh& mesh, const std::int32_t* label);
 // A few lines of text: counts, extremes and both histograms.
 std::string format_quality_report(const QualityReport& report);
+// One line per region label: cells, quads, triangles, area, smallest angle and scaled Jacobian.
+std::string format_region_report(const Mesh& mesh);
 
 }  // namespace mixquad

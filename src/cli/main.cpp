@@ -32,8 +32,11 @@ void print_summary(const mixquad::cli::Request& request, const mixquad::Domain& 
   const mixquad::MeshStats& s = result.stats;
   const std::size_t cells = result.mesh.num_cells();
   std::printf("mixquad %s: %s\n", mixquad::version(), request.input.c_str());
-  std::printf("  domain    %zu loops, %zu vertices, %zu sharp features, area %.6g\n", domain.num_loops(),
+  std::printf("  domain    %zu loops, %zu vertices, %zu sharp features, area %.6g", domain.num_loops(),
               domain.num_vertices(), domain.num_features(), domain.area());
+  if (domain.regions().size() > 1)
+    std::printf(", %zu regions (%zu interfaces)", domain.regions().size(), domain.num_interfaces());
+  std::printf("\n");
   std::printf("  quadtree  %zu leaves, deepest level %d\n", s.leaves, s.max_level);
   std::printf("  mesh      %zu nodes, %zu elements: %zu quads (%.1f %%), %zu triangles", result.mesh.num_nodes(), cells,
               s.quads, cells ? 100.0 * s.quads / cells : 0.0, s.triangles);
@@ -158,7 +161,10 @@ int run(const mixquad::cli::Request& request, mixquad::RunOutcome& outcome, mixq
   if (!request.quiet) print_summary(request, domain, result, read_seconds, written);
   if (request.stats) print_stage_stats(result.stats, read_seconds);
   if (options.verify_predicates) print_predicate_checks(result.stats);
-  if (request.report) std::fputs(mixquad::format_quality_report(mixquad::quality_report(result.mesh)).c_str(), stdout);
+  if (request.report) {
+    std::fputs(mixquad::format_quality_report(mixquad::quality_report(result.mesh)).c_str(), stdout);
+    if (result.mesh.has_regions()) std::fputs(mixquad::format_region_report(result.mesh).c_str(), stdout);
+  }
   return 0;
 }
 

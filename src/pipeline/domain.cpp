@@ -34,6 +34,17 @@ std::size_t Domain::num_vertices() const { return impl_->geometry->boundary().po
 double Domain::area() const { return impl_->geometry->boundary().area; }
 const Geometry& Domain::geometry() const { return *impl_->geometry; }
 
+std::vector<DomainRegion> Domain::regions() const {
+  std::vector<DomainRegion> out;
+  for (const Region& r : impl_->geometry->boundary().regions) out.push_back(DomainRegion{r.label, r.area, r.max_area});
+  return out;
+}
+
+std::size_t Domain::num_interfaces() const {
+  const Boundary& b = impl_->geometry->boundary();
+  return b.num_loops() - b.num_outer_loops();
+}
+
 std::size_t Domain::num_features() const {
   std::size_t n = 0;
   for (std::uint8_t f : impl_->geometry->boundary().is_feature) n += f;

@@ -169,7 +169,8 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
 
   Quadtree tree = options.start_from ? tree_from_snapshot(*options.start_from, geometry) : make_root_grid(geometry);
   clock.lap("root grid");
-  const std::vector<std::unique_ptr<LevelRequest>> requests = all_level_requests(options);
+  std::vector<std::unique_ptr<LevelRequest>> requests = all_level_requests(options);
+  if (std::unique_ptr<LevelRequest> sizes = make_region_size_request(geometry)) requests.push_back(std::move(sizes));
   RefinementRules rules{options.all_level, options.surface_level, 0, 0, {}, options.max_elements};
   for (const auto& r : requests) rules.requests.push_back(r.get());
   rules.level_cap = std::min(kMaxLeafLevel, tree.lattice.finest_resolvable_level());

@@ -136,6 +136,7 @@ class PyMesh {
 
   py::dict cell_data() const {
     py::dict out;
+    out["region"] = gather(mesh().cell_labels());
     out["level"] = gather(quality_.level);
     out["min_angle"] = gather(quality_.min_angle);
     out["scaled_jacobian"] = gather(quality_.scaled_jacobian);
@@ -310,7 +311,7 @@ PYBIND11_MODULE(mixquad, m) {
           "quads", [](const PyMesh& p) { return p.cells(mixquad::CellType::Quad); }, "(l, 4) int64 node indices")
       .def_property_readonly("polygons", &PyMesh::polygons, "cells of more than 4 nodes, one array each (rare)")
       .def_property_readonly("cell_data", &PyMesh::cell_data,
-                             "level, min_angle (degrees) and scaled_jacobian per cell: triangles, then quads")
+                             "region (label), level, min_angle (degrees) and scaled_jacobian per cell: triangles, then quads")
       .def_property_readonly("stats", &PyMesh::stats, "counts, seconds and peak memory (MB) per stage, and warnings of the run")
       .def("to_meshio", &PyMesh::to_meshio, "the mesh as a meshio.Mesh (needs meshio)")
       .def("write", &PyMesh::write, py::arg("path"), py::arg("quality") = false, py::arg("msh41") = false,

@@ -72,9 +72,13 @@ double cell_scaled_jacobian(const Mesh& mesh, std::size_t cell) {
   return scaled_jacobian(mesh.xy.data(), mesh.cell_begin(cell), mesh.cell_size(cell));
 }
 
-QualityReport quality_report(const Mesh& mesh) {
+QualityReport quality_report(const Mesh& mesh) { return quality_report(mesh, nullptr); }
+
+QualityReport quality_report(const Mesh& mesh, const std::int32_t* label) {
   QualityReport r;
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    if (label && mesh.cell_label(c) != *label) continue;
+    r.area += cell_signed_area(mesh, c);
     const double lo = cell_min_angle_deg(mesh, c), hi = cell_max_angle_deg(mesh, c), sj = cell_scaled_jacobian(mesh, c);
     const std::size_t n = mesh.cell_size(c);
     (n == 3 ? r.triangles : n == 4 ? r.quads : r.polygons) += 1;
@@ -112,6 +116,21 @@ std::string format_quality_report(const QualityReport& r) {
   for (std::size_t i = 0; i < r.jacobian_histogram.size(); ++i) {
     std::snprintf(line, sizeof line, "    %.1f-%.1f %9zu %s\n", 0.1 * i, 0.1 * i + 0.1,
                   r.jacobian_histogram[i], bar(r.jacobian_histogram[i]).c_str());
+    s += line;
+  }
+  return s;
+}
+
+std::string format_region_report(const Mesh& mesh) {
+  std::vector<std::int32_t> labels = mesh.region_label;
+  std::sort(labels.begin(), labels.end());
+  labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+  std::string s = "regions   label      cells      quads  triangles           area  min angle  min sJ\n";
+  char line[160];
+  for (const std::int32_t label : labels) {
+    const QualityReport r = quality_report(mesh, &label);
+    std::snprintf(line, sizeof line, "  %12d %10zu %10zu %10zu %14.6g %10.2f %7.3f\n", label, r.quads + r.triangles + r.polygons,
+                  r.quads, r.triangles, r.area, r.min_angle, r.min_jacobian);
     s += line;
   }
   return s;

@@ -12,11 +12,19 @@
 
 namespace mixquad {
 
+// The boundary segments a leaf's list holds (those crossing it, or touching it when it is
+// inside), sorted.
+struct LeafSegments {
+  const std::uint32_t* first = nullptr;
+  const std::uint32_t* last = nullptr;
+  bool empty() const { return first == last; }
+};
+
 class LevelRequest {
  public:
   virtual ~LevelRequest() = default;
-  // The level the request wants for leaf q (0 or q's own level or less: none).
-  virtual int level_for(const Lattice& lattice, const Quadrant& q) const = 0;
+  // The level the request wants for leaf q with its segments (0 or q's own level or less: none).
+  virtual int level_for(const Lattice& lattice, const Quadrant& q, LeafSegments segments) const = 0;
 };
 
 // Leaves meeting a block (closed boxes) get the block's level.
@@ -28,6 +36,11 @@ std::unique_ptr<LevelRequest> make_shape_request(std::unique_ptr<RefinementShape
 std::unique_ptr<LevelRequest> make_size_request(std::vector<SizePoint> points, double grading, double max_size);
 // Exactly these leaves (matched by corner and level) are split once.
 std::unique_ptr<LevelRequest> make_leaf_split_request(std::vector<Quadrant> leaves);
+
+// Leaves meeting a region with a size bound (its seed's maximum area A) are split until they
+// are at most sqrt(A) wide, so that their quads are at most A large; none when no region has
+// a bound.
+std::unique_ptr<LevelRequest> make_region_size_request(const Geometry& geometry);
 
 // Every request the options ask for (shapes built with the options' kernel).
 std::vector<std::unique_ptr<LevelRequest>> level_requests_from(const Options& options);

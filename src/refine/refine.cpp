@@ -43,7 +43,8 @@ int surface_rules_level(const Quadtree& tree, std::size_t i, const Geometry& geo
 
 int wanted_level(const Quadtree& tree, std::size_t i, const Geometry& geometry, const RefinementRules& rules) {
   int level = surface_rules_level(tree, i, geometry, rules);
-  for (const LevelRequest* r : rules.requests) level = std::max(level, r->level_for(tree.lattice, tree.leaves[i]));
+  const LeafSegments segments{tree.seg_id.data() + tree.seg_offset[i], tree.seg_id.data() + tree.seg_offset[i + 1]};
+  for (const LevelRequest* r : rules.requests) level = std::max(level, r->level_for(tree.lattice, tree.leaves[i], segments));
   return std::min(level, rules.level_cap);
 }
 

@@ -1,4 +1,5 @@
-// The boundary-fitting guarantee matrix: every bundled and shared corpus input at -s 1..8,
+// The boundary-fitting guarantee matrix: every bundled (with the multi-region inputs of
+// data/regions, whose regions the checker verifies one by one) and shared corpus input at -s 1..8,
 // alone and with -a 1..4, gives a mesh the library checker accepts: oriented, conforming,
 // closed boundary with one loop per input loop, boundary nodes on the polyline, every sharp
 // feature a node, nothing outside, the domain's area; and the quality floors
@@ -32,6 +33,7 @@ std::vector<Config> configs() {
 
 std::vector<std::string> inputs() {
   std::vector<std::string> files = test::files_in(test::source_dir() + "/data", ".poly");
+  for (const std::string& f : test::files_in(test::source_dir() + "/data/regions", ".poly")) files.push_back(f);
   const std::string shared = test::shared_dir();
   for (const std::string& f : test::files_in(shared.empty() ? "" : shared + "/data/corpus", ".poly")) files.push_back(f);
   return files;
@@ -74,7 +76,9 @@ INSTANTIATE_TEST_SUITE_P(Inputs, GuaranteeMatrix, ::testing::ValuesIn(inputs()),
                            std::string name = std::filesystem::path(info.param).stem().string();
                            for (char& ch : name)
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return (info.param.find("/data/corpus/") != std::string::npos ? "shared_" : "bundled_") + name;
+                           const bool shared = info.param.find("/data/corpus/") != std::string::npos;
+                           const bool regions = info.param.find("/data/regions/") != std::string::npos;
+                           return (shared ? "shared_" : regions ? "regions_" : "bundled_") + name;
                          });
 
 }  // namespace

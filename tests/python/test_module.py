@@ -73,7 +73,8 @@ def test_arrays_with_nesting_or_hole_points_mesh_like_the_file():
 def test_cell_data_follows_triangles_then_quads():
     m = mixquad.mesh(DATA / "a.poly", surface=5)
     n = len(m.triangles) + len(m.quads)
-    assert set(m.cell_data) == {"level", "min_angle", "scaled_jacobian"}
+    assert set(m.cell_data) == {"region", "level", "min_angle", "scaled_jacobian"}
+    assert not m.cell_data["region"].any()  # one unlabelled region
     for values in m.cell_data.values():
         assert values.shape == (n,)
     quads = m.cell_data["min_angle"][len(m.triangles):]
@@ -82,6 +83,27 @@ def test_cell_data_follows_triangles_then_quads():
     prev = np.roll(edge, 1, axis=1)
     cos = -np.sum(edge * prev, axis=2) / (np.linalg.norm(edge, axis=2) * np.linalg.norm(prev, axis=2))
     assert np.allclose(quads, np.degrees(np.arccos(np.clip(cos, -1, 1))).min(axis=1), atol=1e-9)
+
+
+def cell_areas(m):
+    areas = []
+    for cells in (m.triangles, m.quads):
+        p = m.points[cells]
+        x, y = p[..., 0], p[..., 1]
+        areas.append(0.5 * np.sum(x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y, axis=1))
+    return np.concatenate(areas)
+
+
+def test_regions_carry_their_labels_and_areas(tmp_path):
+    # lonso.poly: an L of area 8 holding a hexagonal interface loop of area 2.5 (label 2).
+    m = mixquad.mesh(DATA / "regions" / "lonso.poly", surface=5)
+    labels, areas = m.cell_data["region"], cell_areas(m)
+    assert set(labels) == {1, 2}
+    assert areas[labels == 2].sum() == pytest.approx(2.5, rel=1e-12)
+    assert areas[labels == 1].sum() == pytest.approx(5.5, rel=1e-12)
+    # The CLI's VTK carries the same labels (in its own cell order).
+    cli = cli_mesh(tmp_path, DATA / "regions" / "lonso.poly", "-s", "5")
+    assert np.array_equal(np.sort(np.concatenate(cli.cell_data["region"]).ravel()), np.sort(labels))
 
 
 def test_meshio_read_back(tmp_path):

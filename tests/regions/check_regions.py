@@ -10,6 +10,7 @@ shapely from the loops, the hole points and the regional attributes, independent
 mixquad), and meshcheck.py must accept the pair: closed outline on the interfaces, coverage,
 fidelity, features, nothing outside. Exit 0 when every region of every mesh passes.
 """
+import json
 import os
 import subprocess
 import sys
@@ -118,6 +119,29 @@ def write_off(path, points, cells):
     open(path, "w").write("\n".join(lines) + "\n")
 
 
+def judge_regions(vtk, poly, meshcheck, tmp):
+    """meshcheck.py's --json reports of each region label's cells in the VTK mesh against that
+    label's part of the domain of POLY: {label: report}; a ValueError when the mesh's labels
+    are not the domain's."""
+    faces = labelled_faces(*read_poly(poly))
+    mesh = meshio.read(vtk)
+    cells, labels = [], []
+    for block, region in zip(mesh.cells, mesh.cell_data["region"]):
+        cells += [list(c) for c in block.data]
+        labels += [int(v) for v in np.ravel(region)]
+    if set(labels) != set(faces):
+        raise ValueError(f"labels {sorted(set(labels))}, expected {sorted(faces)}")
+    reports = {}
+    for label, geometry in sorted(faces.items()):
+        write_region_poly(os.path.join(tmp, "region.poly"), geometry)
+        write_off(os.path.join(tmp, "region.off"), mesh.points, [c for c, l in zip(cells, labels) if l == label])
+        run = subprocess.run(["/usr/bin/python3", meshcheck, os.path.join(tmp, "region.off"), "--input",
+                              os.path.join(tmp, "region.poly"), "--domain", "holes", "--json"],
+                             capture_output=True, text=True)
+        reports[label] = json.loads(run.stdout)
+    return reports
+
+
 def main():
     binary, source, shared = sys.argv[1:4]
     option_sets = sys.argv[4:] or ["-s 2", "-s 5", "-a 2 -s 4"]
@@ -125,36 +149,27 @@ def main():
     if not os.path.isfile(meshcheck):
         print(f"regions: skipped (no {meshcheck})")
         return 77
-    inputs = sorted(os.path.join(source, "data", "regions", f) for f in os.listdir(os.path.join(source, "data", "regions"))
-                    if f.endswith(".poly"))
+    folder = os.path.join(source, "data", "regions")
+    inputs = sorted(os.path.join(folder, f) for f in os.listdir(folder) if f.endswith(".poly"))
     failed = checked = 0
     with tempfile.TemporaryDirectory() as tmp:
         for poly in inputs:
-            faces = labelled_faces(*read_poly(poly))
             for options in option_sets:
                 base = os.path.join(tmp, "mesh")
                 subprocess.run([binary, "-p", poly, "-u", base, "-v", "--quiet", *options.split()], check=True)
-                mesh = meshio.read(base + ".vtk")
-                cells, labels = [], []
-                for block, region in zip(mesh.cells, mesh.cell_data["region"]):
-                    cells += [list(c) for c in block.data]
-                    labels += [int(v) for v in np.ravel(region)]
-                if set(labels) != set(faces):
-                    print(f"FAIL {os.path.basename(poly)} [{options}]: labels {sorted(set(labels))}, "
-                          f"expected {sorted(faces)}")
+                name = f"{os.path.basename(poly)} [{options}]"
+                try:
+                    reports = judge_regions(base + ".vtk", poly, meshcheck, tmp)
+                except ValueError as e:
+                    print(f"FAIL {name}: {e}")
                     failed += 1
                     continue
-                for label, geometry in sorted(faces.items()):
-                    write_region_poly(os.path.join(tmp, "region.poly"), geometry)
-                    write_off(os.path.join(tmp, "region.off"), mesh.points,
-                              [c for c, l in zip(cells, labels) if l == label])
-                    run = subprocess.run(["/usr/bin/python3", meshcheck, os.path.join(tmp, "region.off"), "--input",
-                                          os.path.join(tmp, "region.poly"), "--domain", "holes"],
-                                         capture_output=True, text=True)
+                for label, report in reports.items():
                     checked += 1
-                    if run.returncode != 0:
+                    bad = [k for k, v in report["criteria"].items() if not v]
+                    if bad:
                         failed += 1
-                        print(f"FAIL {os.path.basename(poly)} [{options}] region {label}:\n{run.stdout[-1500:]}")
+                        print(f"FAIL {name} region {label}: {', '.join(bad)}")
     print(f"regions: {checked} region meshes checked, {failed} failed")
     return 1 if failed else 0
 

@@ -227,17 +227,25 @@ def random_star(rng):
     return moved, f"random star n={n} " + note
 
 
-def square_with_holes(rng):
-    """A square with random disjoint polygonal holes, some with islands inside."""
-    loops = [[(0, 0), (1, 0), (1, 1), (0, 1)]]
+def disjoint_circles(rng, tries, radius_exp, gap_exp):
+    """Up to `tries` circles in the unit square, each kept `gap` (10^U(gap_exp)) away from the
+    square's sides and the circles kept before it. A generator: the caller may draw from rng
+    between two circles."""
     circles = []
-    for _ in range(rng.randint(1, 40)):
-        r = 10 ** rng.uniform(-3, -0.8)
+    for _ in range(tries):
+        r = 10 ** rng.uniform(*radius_exp)
         cx, cy = rng.uniform(r, 1 - r), rng.uniform(r, 1 - r)
-        gap = 10 ** rng.uniform(-9, -3)
+        gap = 10 ** rng.uniform(*gap_exp)
         if any(math.hypot(cx - x, cy - y) < r + q + gap for x, y, q in circles) or min(cx, cy, 1 - cx, 1 - cy) < r + gap:
             continue
         circles.append((cx, cy, r))
+        yield cx, cy, r
+
+
+def square_with_holes(rng):
+    """A square with random disjoint polygonal holes, some with islands inside."""
+    loops = [[(0, 0), (1, 0), (1, 1), (0, 1)]]
+    for cx, cy, r in disjoint_circles(rng, rng.randint(1, 40), (-3, -0.8), (-9, -3)):
         n = rng.randint(3, 40)
         phase = rng.uniform(0, 2 * math.pi)
         loops.append([(cx + r * math.cos(phase + 2 * math.pi * k / n), cy + r * math.sin(phase + 2 * math.pi * k / n))
@@ -247,6 +255,34 @@ def square_with_holes(rng):
             loops.append([(cx + ri * math.cos(2 * math.pi * k / n), cy + ri * math.sin(2 * math.pi * k / n)) for k in range(n)])
     moved, note = similarity(loops, rng, scale_exp=(-6, 6))
     return moved, f"square with {len(loops) - 1} holes and islands " + note
+
+
+def nested_regions(rng):
+    """A square of random disjoint regular polygons that are interfaces (a seed inside, a label)
+    or holes (no seed), some holding an island: a region of its own or, unseeded, label 0.
+    Returns the regional attributes too: (loops, note, seeds)."""
+    loops = [[(0, 0), (1, 0), (1, 1), (0, 1)]]
+    seeds = [(1e-3, 1e-3, 0)]  # the square's own region, just inside its corner
+    for cx, cy, r in disjoint_circles(rng, rng.randint(1, 25), (-2.5, -0.8), (-7, -3)):
+        n = rng.randint(4, 30)
+        phase = rng.uniform(0, 2 * math.pi)
+        loops.append([(cx + r * math.cos(phase + 2 * math.pi * k / n), cy + r * math.sin(phase + 2 * math.pi * k / n))
+                      for k in range(n)])
+        island = rng.random() < 0.4
+        ri = r * rng.uniform(0.1, 0.5) if island else 0.0
+        if island:
+            loops.append([(cx + ri * math.cos(2 * math.pi * k / n), cy + ri * math.sin(2 * math.pi * k / n))
+                          for k in range(n)])
+        if rng.random() < 0.75:
+            # Between the island and the polygon's inscribed circle, towards an edge's middle.
+            rs = 0.5 * (ri + r * math.cos(math.pi / n))
+            a = phase + math.pi / n
+            seeds.append((cx + rs * math.cos(a), cy + rs * math.sin(a), rng.randint(1, 6)))
+        if island and rng.random() < 0.5:
+            seeds.append((cx, cy, rng.randint(1, 6)))
+    moved, note = similarity(loops + [[(x, y) for x, y, _ in seeds]], rng, scale_exp=(-6, 6))
+    moved_seeds = [(x, y, label) for (x, y), (_, _, label) in zip(moved[-1], seeds)]
+    return moved[:-1], f"square with {len(loops) - 1} interfaces, holes and islands " + note, moved_seeds
 
 
 def font_files():
@@ -343,10 +379,11 @@ FAMILIES = {
     "random_star": random_star,
     "square_with_holes": square_with_holes,
     "glyph": glyph,
+    "nested_regions": nested_regions,
 }
 
 
-def write_poly(path, loops, note):
+def write_poly(path, loops, note, seeds=()):
     lines = [f"# {note}"]
     n = sum(len(l) for l in loops)
     lines.append(f"{n} 2 0 0")
@@ -364,5 +401,8 @@ def write_poly(path, loops, note):
             s += 1
         k += len(loop)
     lines.append("0")
+    if seeds:
+        lines.append(f"{len(seeds)}")
+        lines += [f"{i + 1} {x!r} {y!r} {label} -1" for i, (x, y, label) in enumerate(seeds)]
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")

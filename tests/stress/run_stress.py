@@ -30,6 +30,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import families  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "regions"))
 
 MESHCHECK = os.path.join(families.SOURCE, "..", "shared", "tools", "meshcheck.py")
 OPTION_SETS = [f"-s {s}" for s in range(2, 10)] + [f"-a {a} -s {s}" for a in range(2, 6) for s in (3, 5, 7, 9)]
@@ -49,15 +50,35 @@ def smallest_angle(loops):
 def make_case(seed, index, names):
     rng = random.Random(seed * 1_000_003 + index)
     family = names[index % len(names)]
-    loops, note = families.FAMILIES[family](rng)
+    made = families.FAMILIES[family](rng)
+    loops, note = made[0], made[1]
+    seeds = made[2] if len(made) > 2 else ()
     opts = rng.choice(OPTION_SETS)
-    return family, loops, note, opts
+    return family, loops, note, seeds, opts
 
 
-def judge(binary, case_id, family, loops, note, opts, args):
+def meshcheck_report(vtk, poly, seeds, tmp, timeout):
+    """meshcheck.py's report of the mesh, or for a multi-region case the worst of its regions'
+    reports (each region's cells against its part of the domain): a criterion fails if it
+    fails in any region, the quality is the worst region's."""
+    if not seeds:
+        m = subprocess.run(["/usr/bin/python3", MESHCHECK, vtk, "--input", poly, "--json"],
+                           capture_output=True, text=True, timeout=timeout)
+        return json.loads(m.stdout)
+    import check_regions  # shapely and meshio: needed for multi-region cases only
+    reports = list(check_regions.judge_regions(vtk, poly, MESHCHECK, tmp).values())
+    merged = {"criteria": {k: all(r["criteria"][k] for r in reports) for k in reports[0]["criteria"]},
+              "elements": {"quad": sum(r["elements"]["quad"] for r in reports)}, "quality": {}}
+    for key in ("min_angle", "quad_scaled_jacobian_min"):
+        values = [r["quality"].get(key) for r in reports if r["quality"].get(key) is not None]
+        merged["quality"][key] = min(values) if values else None
+    return merged
+
+
+def judge(binary, case_id, family, loops, note, seeds, opts, args):
     with tempfile.TemporaryDirectory() as tmp:
         poly = os.path.join(tmp, f"{case_id}.poly")
-        families.write_poly(poly, loops, note)
+        families.write_poly(poly, loops, note, seeds)
         base = os.path.join(tmp, "out")
         cmd = [binary, "-p", poly, *opts.split(), "-u", base, "-v", "--quiet", "--no-oct"]
         start = time.monotonic()
@@ -74,9 +95,7 @@ def judge(binary, case_id, family, loops, note, opts, args):
         if args.no_meshcheck or not os.path.exists(MESHCHECK):
             return {"family": family, "status": "ok", "seconds": seconds}
         try:
-            m = subprocess.run(["/usr/bin/python3", MESHCHECK, base + ".vtk", "--input", poly, "--json"],
-                               capture_output=True, text=True, timeout=args.timeout * 3)
-            rep = json.loads(m.stdout)
+            rep = meshcheck_report(base + ".vtk", poly, seeds, tmp, args.timeout * 3)
         except Exception as e:  # a checker that cannot judge is a failure to look at
             return keep(poly, case_id, family, opts, f"meshcheck failed: {e}", seconds, args)
         problems = [k for k, v in rep["criteria"].items() if not v]
@@ -127,9 +146,9 @@ def main():
         print(f"run_stress: {MESHCHECK} not found: judging by mixquad's own checker only")
 
     def one(i):
-        family, loops, note, opts = make_case(args.seed, i, names)
+        family, loops, note, seeds, opts = make_case(args.seed, i, names)
         case_id = f"{family}_s{args.seed}_{i}"
-        result = judge(args.binary, case_id, family, loops, note, opts, args)
+        result = judge(args.binary, case_id, family, loops, note, seeds, opts, args)
         result.update(case=i, note=note, opts=opts, vertices=sum(len(l) for l in loops))
         return result
 

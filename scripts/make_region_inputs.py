@@ -9,6 +9,8 @@
   hole; the four rings between them labelled 1, 2, 1, 2 from the outside in.
 - rotor_bars.poly: the shared corpus's quarter rotor (Gmsh demo machine.geo, GPL-2.0-or-later)
   with its eight bar slots made copper regions (label 2) instead of holes; the iron is label 1.
+- lattice_inserts.poly: square inserts on lattice lines (so quadtree cells meet their sides
+  from both regions), nested three deep, one with a size bound.
 - squares_in_square.poly: a square plate holding a 3 x 3 array of square inserts off the
   lattice, labelled 1..9, the plate 10, one insert's corner a vertex of degree 2 at 1e-3 of
   its neighbour (a small feature next to an interface).
@@ -82,6 +84,19 @@ def squares_in_square():
                loops, [], seeds)
 
 
+def lattice_inserts():
+    plate = [(0.0, 0.0), (8.0, 0.0), (8.0, 8.0), (0.0, 8.0)]
+    inserts = [(1, 1, 2), (5, 1, 2), (1, 5, 2), (5, 5, 2), (5.5, 5.5, 1), (5.75, 5.75, 0.5)]
+    loops = [plate] + [[(x, y), (x + a, y), (x + a, y + a), (x, y + a)] for x, y, a in inserts]
+    seeds = [(0.5, 0.5, 1, -1.0), (2.0, 2.0, 2, -1.0), (6.0, 2.0, 3, -1.0), (2.0, 6.0, 2, 0.01),
+             (5.25, 5.25, 4, -1.0), (5.6, 5.6, 5, -1.0), (6.0, 6.0, 6, -1.0)]
+    write_poly(os.path.join(OUT, "lattice_inserts.poly"),
+               ["lattice_inserts: a plate holding square inserts whose sides lie on quadtree lattice lines,",
+                "one nested three deep; labels 1..6, one insert with a maximum area of 0.01",
+                "written by scripts/make_region_inputs.py for mixquad"],
+               loops, [], seeds)
+
+
 def rotor_bars(shared):
     src = os.path.join(shared, "data", "corpus", "classic_gmsh_machine_rotor.poly")
     loops, holes, _ = read_poly(src)
@@ -101,6 +116,7 @@ def main():
     os.makedirs(OUT, exist_ok=True)
     nested_rings()
     squares_in_square()
+    lattice_inserts()
     rotor_bars(shared)
 
 

@@ -192,7 +192,13 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
   for (std::size_t c = 0; c < m.num_cells(); ++c) {
     if (!core[c]) continue;
     std::uint32_t ids[4];
-    for (std::size_t k = 0; k < m.cell_size(c); ++k) ids[k] = map_node(m.cell_begin(c)[k], NodeMotion{NodeMotion::Kind::Free, 0, 0});
+    // A core node on the boundary is either on the core's edge (the band gives it its motion
+    // below) or amid core cells on both sides of an interface: it stays where it is.
+    for (std::size_t k = 0; k < m.cell_size(c); ++k) {
+      const std::uint32_t n = m.cell_begin(c)[k];
+      const bool on_boundary = nodes[n].status == NodeStatus::OnBoundary;
+      ids[k] = map_node(n, NodeMotion{on_boundary ? NodeMotion::Kind::Fixed : NodeMotion::Kind::Free, 0, 0});
+    }
     out.add_cell(ids, ids + m.cell_size(c), m.cell_level[c], m.cell_leaf[c], region_index(core_region[c]));
     ++fitted.core_cells;
   }

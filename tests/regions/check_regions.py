@@ -126,7 +126,9 @@ def judge_regions(vtk, poly, meshcheck, tmp):
     faces = labelled_faces(*read_poly(poly))
     mesh = meshio.read(vtk)
     cells, labels = [], []
-    for block, region in zip(mesh.cells, mesh.cell_data["region"]):
+    # A mesh of one unlabelled region carries no region data: every cell is label 0.
+    regions = mesh.cell_data.get("region", [np.zeros(len(b.data), dtype=int) for b in mesh.cells])
+    for block, region in zip(mesh.cells, regions):
         cells += [list(c) for c in block.data]
         labels += [int(v) for v in np.ravel(region)]
     if set(labels) != set(faces):

@@ -285,6 +285,32 @@ def nested_regions(rng):
     return moved[:-1], f"square with {len(loops) - 1} interfaces, holes and islands " + note, moved_seeds
 
 
+def lattice_regions(rng):
+    """Axis-aligned rectangles on sixteenths of the unit square (lines of the quadtree's lattice
+    from level 4 on, so cells meet them from both sides), disjoint or nested, each a region with
+    a label or a hole. Not moved: moving them would take them off the lattice.
+    Returns the regional attributes too: (loops, note, seeds)."""
+    loops = [[(0, 0), (1, 0), (1, 1), (0, 1)]]
+    seeds = [(1 / 64, 1 / 64, 0)]
+    boxes = []
+    for _ in range(rng.randint(1, 12)):
+        x0, y0 = rng.randint(1, 13), rng.randint(1, 13)
+        x1, y1 = rng.randint(x0 + 1, min(x0 + 6, 15)), rng.randint(y0 + 1, min(y0 + 6, 15))
+        # Strictly inside or strictly apart from every box kept (no shared sides or corners).
+        inside = [b for b in boxes if b[0] < x0 and x1 < b[2] and b[1] < y0 and y1 < b[3]]
+        apart = [b for b in boxes if x1 < b[0] or b[2] < x0 or y1 < b[1] or b[3] < y0]
+        contains = [b for b in boxes if x0 < b[0] and b[2] < x1 and y0 < b[1] and b[3] < y1]
+        if len(inside) + len(apart) + len(contains) != len(boxes) or contains:
+            continue
+        boxes.append((x0, y0, x1, y1))
+        loops.append([(x0 / 16, y0 / 16), (x1 / 16, y0 / 16), (x1 / 16, y1 / 16), (x0 / 16, y1 / 16)])
+        if rng.random() < 0.8:
+            # A corner of the box just inside it, clear of the boxes that may come inside later
+            # (they start a sixteenth further in).
+            seeds.append(((x0 + 0.25) / 16, (y0 + 0.25) / 16, rng.randint(1, 6)))
+    return loops, f"unit square with {len(loops) - 1} rectangles on sixteenths", seeds
+
+
 def font_files():
     roots = ["/usr/share/fonts/truetype/dejavu", "/usr/share/fonts/truetype/freefont",
              "/usr/share/fonts/truetype/liberation2", "/usr/share/fonts/truetype/wqy"]
@@ -380,6 +406,7 @@ FAMILIES = {
     "square_with_holes": square_with_holes,
     "glyph": glyph,
     "nested_regions": nested_regions,
+    "lattice_regions": lattice_regions,
 }
 
 

@@ -58,6 +58,14 @@ struct RegionSeed {
   int line = 0;  // source line, 0 if unknown
 };
 
+// A region named by the loop around it (GeoJSON and WKT polygons): the face directly inside
+// the loop through `vertex` is domain, with `label`.
+struct LoopLabel {
+  std::uint32_t vertex = 0;
+  std::int32_t label = 0;
+  std::string name;  // for messages: "feature 3, polygon 2"
+};
+
 struct InputPolylines {
   std::string file;               // path as given, used in every message
   int index_base = 1;             // numbering used by the file, for messages (0 or 1)
@@ -68,6 +76,7 @@ struct InputPolylines {
   std::vector<Point2> holes;      // hole points (Triangle semantics); may be empty
   std::vector<int> hole_line;
   std::vector<RegionSeed> region_seeds;  // may be empty: every face gets label 0
+  std::vector<LoopLabel> loop_labels;    // may be empty
   std::vector<InputLoop> loops;   // filled by assemble_loops()
 
   // "vertex N" as the file numbers it, or "feature 3, ring 1, point 5" for named rings.

@@ -46,9 +46,13 @@ struct Mesh {
     cell_region.push_back(region);
   }
   std::size_t num_regions() const { return region_label.size(); }
-  // Whether the regions say anything: more than one, or a labelled one. The writers add region
-  // data then (a mesh of one unlabelled region is written as before regions existed).
-  bool has_regions() const { return region_label.size() > 1 || region_label[0] != 0; }
+  // Whether the regions say anything: a label other than 0. The writers add region data then
+  // (a mesh without labels, of one region or several, is written as before regions existed).
+  bool has_regions() const {
+    for (const std::int32_t label : region_label)
+      if (label != 0) return true;
+    return false;
+  }
   std::vector<std::int32_t> cell_labels() const {
     std::vector<std::int32_t> labels(num_cells());
     for (std::size_t c = 0; c < labels.size(); ++c) labels[c] = cell_label(c);

@@ -74,11 +74,12 @@ void write_vtu(const Mesh& mesh, const std::string& path, const CellQualityData*
 void write_vtk_binary(const Mesh& mesh, const std::string& path, const CellQualityData* quality);
 void write_vtu_binary(const Mesh& mesh, const std::string& path, const CellQualityData* quality);
 // Gmsh MSH 2.2 ASCII (triangles type 2, quads type 3; tags: physical = the region's label,
-// shifted to start at 1 where a label is below 1, elementary = region + 1; $PhysicalNames
-// "region <label>" where the mesh has regions); the quality arrays as one $ElementData each.
+// shifted to start at 1 where a label is below 1, elementary = region + 1, and $PhysicalNames
+// "region <label>", where the mesh has regions; physical 1, elementary 1 otherwise); the
+// quality arrays as one $ElementData each.
 void write_gmsh22(const Mesh& mesh, const std::string& path, const CellQualityData* quality);
-// Gmsh MSH 4.1 ASCII: one surface entity per region (tag region + 1, in the physical group of
-// its label as in 2.2), every node in surface 1's block; element tag c + 1 for cell c; the
+// Gmsh MSH 4.1 ASCII: one surface entity per region where the mesh has regions (tag region + 1,
+// in the physical group of its label as in 2.2; else one, tag 1), every node in surface 1's block; element tag c + 1 for cell c; the
 // quality arrays as one $ElementData each.
 void write_gmsh41(const Mesh& mesh, const std::string& path, const CellQualityData* quality);
 // OFF: 0-based faces of any size; triangles carry the reference's green face colour.

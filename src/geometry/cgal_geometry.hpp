@@ -22,6 +22,14 @@
 
 namespace mixquad {
 
+// Per input vertex, the loop (of the given loops' points) it is a vertex of, -1 for none.
+inline std::vector<int> loop_of_input_vertex(const std::vector<std::uint32_t>& input_vertex,
+                                             const std::vector<std::uint32_t>& loop, std::size_t num_vertices) {
+  std::vector<int> out(num_vertices, -1);
+  for (std::size_t i = 0; i < input_vertex.size(); ++i) out[input_vertex[i]] = static_cast<int>(loop[i]);
+  return out;
+}
+
 template <class K>
 class CgalGeometry final : public Geometry {
  public:
@@ -267,7 +275,7 @@ std::vector<char> CgalGeometry<K>::included_faces(const InputPolylines& input,
   std::vector<char> included(n);
   if (input.holes.empty()) {
     // Without hole points, nested loops alternate between domain and hole, except that a face
-    // holding a region seed is a region.
+    // holding a region seed or named by a loop label is a region.
     for (std::size_t k = 0; k < n; ++k) included[k] = nesting.depth[k] % 2 == 0;
     for (const RegionSeed& seed : input.region_seeds) {
       const Point_2 p(seed.point.x, seed.point.y);
@@ -275,6 +283,9 @@ std::vector<char> CgalGeometry<K>::included_faces(const InputPolylines& input,
       const int innermost = innermost_loop(p, nesting.depth);
       if (innermost >= 0) included[innermost] = 1;
     }
+    const std::vector<int> loop_of_vertex = loop_of_input_vertex(input_vertex_, loop_of_, input.points.size());
+    for (const LoopLabel& named : input.loop_labels)
+      if (loop_of_vertex[named.vertex] >= 0) included[loop_of_vertex[named.vertex]] = 1;
     return included;
   }
   // Triangle's rule: a hole point removes the face it lies in, whatever the nesting.
@@ -419,6 +430,22 @@ void CgalGeometry<K>::label_regions(const InputPolylines& input) {
     seed_of[r] = static_cast<int>(i);
     region.label = seed.label;
     region.max_area = seed.max_area;
+  }
+  // Loop labels name the region inside their loop; two that disagree are an error too.
+  std::vector<int> named_by(boundary_.regions.size(), -1);
+  const std::vector<int> loop_of_vertex =
+      loop_of_input_vertex(boundary_.input_vertex, boundary_.loop, input.points.size());
+  for (std::size_t i = 0; i < input.loop_labels.size(); ++i) {
+    const LoopLabel& named = input.loop_labels[i];
+    const int loop = loop_of_vertex[named.vertex];
+    const std::int32_t r = loop >= 0 ? loop_inside_region_[loop] : kNoRegion;
+    if (r == kNoRegion) continue;  // a ring a hole point removed, or one no domain borders
+    if (named_by[r] >= 0 && boundary_.regions[r].label != named.label)
+      throw InputError(input.file, 0,
+                       named.name + " and " + input.loop_labels[named_by[r]].name +
+                           " are one region (the same outer ring) with different \"region\" labels");
+    named_by[r] = static_cast<int>(i);
+    boundary_.regions[r].label = named.label;
   }
 }
 

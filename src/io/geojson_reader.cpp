@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <cstdlib>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,13 +27,13 @@ std::string joined(const std::string& place, const std::string& part) {
 
 class GeoJsonReader {
  public:
-  explicit GeoJsonReader(InputPolylines& input) : input_(input) {}
+  explicit GeoJsonReader(InputPolylines& input) : input_(input), rings_(input) {}
 
   void read_object(const json& value, const std::string& place) {
     const std::string type = type_of(value, place);
     if (type == "FeatureCollection") return read_collection(value, "features", "feature", place);
     if (type == "Feature") return read_feature(value, place);
-    read_geometry(value, type, place);
+    read_geometry(value, type, place, 0);
   }
 
  private:
@@ -58,7 +60,8 @@ class GeoJsonReader {
     return value;
   }
 
-  void read_collection(const json& value, const char* members, const char* item, const std::string& place) {
+  void read_collection(const json& value, const char* members, const char* item, const std::string& place,
+                       std::int32_t label = 0) {
     const json& list = array_member(value, members, place);
     for (std::size_t k = 0; k < list.size(); ++k) {
       const std::string here = joined(place, item + (" " + std::to_string(k + 1)));
@@ -68,7 +71,7 @@ class GeoJsonReader {
       } else {
         const std::string type = type_of(list[k], here);
         if (type == "GeometryCollection") fail(here, "nested GeometryCollections are not supported");
-        read_geometry(list[k], type, here);
+        read_geometry(list[k], type, here, label);
       }
     }
   }
@@ -78,27 +81,40 @@ class GeoJsonReader {
     if (geometry.is_null()) fail(place, "the feature has no geometry (null): nothing to mesh");
     const std::string type = type_of(geometry, place);
     if (type == "Feature" || type == "FeatureCollection") fail(place, "a " + type + " is not a geometry");
-    read_geometry(geometry, type, place);
+    read_geometry(geometry, type, place, region_label(feature, place));
   }
 
-  void read_geometry(const json& geometry, const std::string& type, const std::string& place) {
-    if (type == "GeometryCollection") return read_collection(geometry, "geometries", "geometry", place);
+  // The feature's "region" property: the label of its polygons (0 without one).
+  std::int32_t region_label(const json& feature, const std::string& place) const {
+    const auto properties = feature.find("properties");
+    if (properties == feature.end() || !properties->is_object()) return 0;
+    const auto region = properties->find("region");
+    if (region == properties->end() || region->is_null()) return 0;
+    if (!region->is_number_integer() || std::abs(region->get<std::int64_t>()) > 1'000'000'000)
+      fail(place, "the \"region\" property must be a whole number of at most 1e9 (it labels the region's elements)");
+    return static_cast<std::int32_t>(region->get<std::int64_t>());
+  }
+
+  void read_geometry(const json& geometry, const std::string& type, const std::string& place, std::int32_t label) {
+    if (type == "GeometryCollection") return read_collection(geometry, "geometries", "geometry", place, label);
     const json& coordinates = array_member(geometry, "coordinates", place);
-    if (type == "Polygon") return read_polygon(coordinates, place);
+    if (type == "Polygon") return read_polygon(coordinates, place, label);
     if (type == "MultiPolygon") {
       for (std::size_t k = 0; k < coordinates.size(); ++k)
-        read_polygon(coordinates[k], joined(place, "polygon " + std::to_string(k + 1)));
+        read_polygon(coordinates[k], joined(place, "polygon " + std::to_string(k + 1)), label);
       return;
     }
     fail(place, "a " + type + " where a Polygon or MultiPolygon is needed");
   }
 
-  void read_polygon(const json& rings, const std::string& place) {
+  // A polygon is a region: the face inside its outer ring, with the feature's label.
+  void read_polygon(const json& rings, const std::string& place, std::int32_t label) {
     if (!rings.is_array()) fail(place, "a polygon's coordinates must be an array of rings");
     if (rings.empty()) fail(place, "the polygon has no rings");
     for (std::size_t k = 0; k < rings.size(); ++k) {
       const std::string here = joined(place, "ring " + std::to_string(k + 1));
-      detail::add_ring(positions(rings[k], here), detail::RingPlace{here, 0}, input_);
+      const std::uint32_t first = rings_.add(positions(rings[k], here), detail::RingPlace{here, 0});
+      if (k == 0) input_.loop_labels.push_back(LoopLabel{first, label, place.empty() ? "the polygon" : place});
     }
   }
 
@@ -116,6 +132,7 @@ class GeoJsonReader {
   }
 
   InputPolylines& input_;
+  detail::RingSet rings_;
 };
 
 // nlohmann's message without its "[json.exception.K.N] " id and "parse error at line L,

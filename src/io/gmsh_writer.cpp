@@ -11,11 +11,16 @@
 namespace mixquad {
 namespace {
 
-// Each region is a surface (elementary entity region + 1) in the physical group of its label.
-// Group tags must be positive: they are the labels where every label is, and otherwise the
-// labels shifted to start at 1; $PhysicalNames names each group "region <label>". A mesh of
-// one unlabelled region is one surface in group 1, with no names.
-int surface_tag(std::uint32_t region) { return static_cast<int>(region) + 1; }
+// Where the mesh has regions (a label other than 0), each region is a surface (elementary
+// entity region + 1) in the physical group of its label. Group tags must be positive: they are
+// the labels where every label is, and otherwise the labels shifted to start at 1;
+// $PhysicalNames names each group "region <label>". A mesh without labels is one surface in
+// group 1, with no names.
+std::uint32_t num_surfaces(const Mesh& mesh) {
+  return mesh.has_regions() ? static_cast<std::uint32_t>(mesh.num_regions()) : 1;
+}
+std::uint32_t surface_index(const Mesh& mesh, std::size_t c) { return mesh.has_regions() ? mesh.cell_region[c] : 0; }
+int surface_tag(std::uint32_t surface) { return static_cast<int>(surface) + 1; }
 
 struct PhysicalGroups {
   int shift = 0;                      // group tag = label + shift
@@ -74,14 +79,6 @@ void write_quality(const CellQualityData& q, const std::vector<std::size_t>& ord
   write_element_data(out, "scaled_jacobian", q.scaled_jacobian, order);
 }
 
-std::vector<std::size_t> cells_of_type(const Mesh& mesh, CellType type) {
-  std::vector<std::size_t> cells;
-  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
-    if (mesh.cell_type(c) == type) cells.push_back(c);
-  }
-  return cells;
-}
-
 void write_entities(const Mesh& mesh, const PhysicalGroups& groups, detail::OutputFile& out) {
   double lo[2] = {0.0, 0.0}, hi[2] = {0.0, 0.0};
   if (mesh.num_nodes() > 0) {
@@ -93,8 +90,8 @@ void write_entities(const Mesh& mesh, const PhysicalGroups& groups, detail::Outp
   }
   // No points, curves or volumes; one surface per region, each with the mesh's bounding box,
   // its physical tag and no bounding curves.
-  out << "$Entities\n0 0 " << mesh.num_regions() << " 0\n";
-  for (std::uint32_t r = 0; r < mesh.num_regions(); ++r)
+  out << "$Entities\n0 0 " << num_surfaces(mesh) << " 0\n";
+  for (std::uint32_t r = 0; r < num_surfaces(mesh); ++r)
     out << surface_tag(r) << ' ' << lo[0] << ' ' << lo[1] << " 0 " << hi[0] << ' ' << hi[1] << " 0 1 "
         << groups.tag(mesh.region_label[r]) << " 0\n";
   out << "$EndEntities\n";
@@ -119,9 +116,9 @@ void write_nodes41(const Mesh& mesh, detail::OutputFile& out) {
 // One block per region and element type present (a block holds one type of one surface),
 // triangles first in each region; returns the cells in the order written.
 std::vector<std::size_t> write_elements41(const Mesh& mesh, detail::OutputFile& out) {
-  std::vector<std::vector<std::size_t>> blocks(2 * mesh.num_regions());
+  std::vector<std::vector<std::size_t>> blocks(2 * num_surfaces(mesh));
   for (std::size_t c = 0; c < mesh.num_cells(); ++c)
-    blocks[2 * mesh.cell_region[c] + (mesh.cell_type(c) == CellType::Triangle ? 0 : 1)].push_back(c);
+    blocks[2 * surface_index(mesh, c) + (mesh.cell_type(c) == CellType::Triangle ? 0 : 1)].push_back(c);
   const auto written = static_cast<std::size_t>(
       std::count_if(blocks.begin(), blocks.end(), [](const std::vector<std::size_t>& b) { return !b.empty(); }));
   const std::size_t m = mesh.num_cells();
@@ -160,7 +157,7 @@ void write_gmsh22(const Mesh& mesh, const std::string& path, const CellQualityDa
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
     // tag, type, 2 tags (physical, elementary), nodes
     out << c + 1 << ' ' << gmsh_element_type(mesh.cell_type(c)) << " 2 " << groups.tag(mesh.cell_label(c)) << ' '
-        << surface_tag(mesh.cell_region[c]);
+        << surface_tag(surface_index(mesh, c));
     write_element_nodes(mesh, c, out);
   }
   out << "$EndElements\n";

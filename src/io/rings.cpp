@@ -15,7 +15,7 @@ std::string point_number(std::size_t k) { return "point " + std::to_string(k + 1
 
 }  // namespace
 
-void add_ring(const std::vector<Point2>& positions, const RingPlace& place, InputPolylines& input) {
+std::uint32_t add_ring(const std::vector<Point2>& positions, const RingPlace& place, InputPolylines& input) {
   auto fail = [&](const std::string& what) { throw InputError(input.file, place.line, place.name + ": " + what); };
   const std::size_t n = positions.size();
   for (std::size_t k = 0; k < n; ++k)
@@ -45,6 +45,50 @@ void add_ring(const std::vector<Point2>& positions, const RingPlace& place, Inpu
     const auto b = static_cast<std::uint32_t>(start + (k + 1) % count);
     input.segments.push_back(InputSegment{a, b, place.line});
   }
+  return start;
+}
+
+namespace {
+
+std::tuple<double, double> smallest_point(const std::vector<Point2>& positions) {
+  std::tuple<double, double> least{positions[0].x, positions[0].y};
+  for (const Point2& p : positions) least = std::min(least, std::tuple<double, double>{p.x, p.y});
+  return least;
+}
+
+}  // namespace
+
+bool RingSet::same_ring(std::uint32_t first, std::size_t count, const std::vector<Point2>& positions) const {
+  auto equal = [](const Point2& a, const Point2& b) { return a.x == b.x && a.y == b.y; };
+  const Point2* ring = input_.points.data() + first;
+  std::size_t start = 0;
+  while (start < count && !equal(ring[start], positions[0])) ++start;
+  if (start == count) return false;
+  bool forward = true, backward = true;
+  for (std::size_t k = 0; k < count && (forward || backward); ++k) {
+    forward = forward && equal(positions[k], ring[(start + k) % count]);
+    backward = backward && equal(positions[k], ring[(start + count - k) % count]);
+  }
+  return forward || backward;
+}
+
+std::uint32_t RingSet::add(const std::vector<Point2>& positions, const RingPlace& place) {
+  // Checked and appended first; a repeat is then taken back (its points are the earlier ring's).
+  const std::size_t points = input_.points.size(), segments = input_.segments.size();
+  const std::uint32_t first = add_ring(positions, place, input_);
+  const std::vector<Point2> ring(input_.points.begin() + first, input_.points.end());
+  const auto [x, y] = smallest_point(ring);
+  std::vector<std::uint32_t>& same_key = by_key_[{ring.size(), x, y}];
+  for (const std::uint32_t earlier : same_key) {
+    if (!same_ring(earlier, ring.size(), ring)) continue;
+    input_.points.resize(points);
+    input_.point_line.resize(points);
+    input_.segments.resize(segments);
+    input_.rings.pop_back();
+    return earlier;
+  }
+  same_key.push_back(first);
+  return first;
 }
 
 std::string one_line(std::string text, std::size_t limit) {

@@ -187,16 +187,18 @@ InputPolylines read_wkt(const std::string& path) {
     throw InputError(path, 0, "invalid WKT: " + boost_problem(e));
   }
   std::size_t next_place = 0;
+  detail::RingSet rings(input);
   auto add = [&](const BoostPolygon::ring_type& ring) {
     // The scan met the same rings in the same order.
     const detail::RingPlace place =
         next_place < places.size() ? places[next_place] : detail::RingPlace{"ring " + std::to_string(next_place + 1), 0};
     ++next_place;
-    detail::add_ring(positions(ring), place, input);
+    return rings.add(positions(ring), place);
   };
-  for (const BoostPolygon& polygon : polygons) {
-    add(polygon.outer());
-    for (const auto& inner : polygon.inners()) add(inner);
+  // Each polygon is a region (label 0): the face inside its outer ring.
+  for (std::size_t k = 0; k < polygons.size(); ++k) {
+    input.loop_labels.push_back(LoopLabel{add(polygons[k].outer()), 0, "polygon " + std::to_string(k + 1)});
+    for (const auto& inner : polygons[k].inners()) add(inner);
   }
   return input;
 }

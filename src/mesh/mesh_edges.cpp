@@ -71,14 +71,16 @@ std::vector<SharedEdge> shared_edges(const Mesh& mesh, const std::vector<char>* 
   });
   std::vector<SharedEdge> out;
   for (std::uint32_t lo = 0; lo + 1 < buckets.start.size(); ++lo) {
-    std::uint64_t* first = buckets.entry.data() + buckets.start[lo];
-    std::uint64_t* last = buckets.entry.data() + buckets.start[lo + 1];
-    std::sort(first, last);
-    for (std::uint64_t* e = first; e + 1 < last; ++e)
-      if ((e[0] >> 32) == (e[1] >> 32) && (e + 2 == last || (e[2] >> 32) != (e[0] >> 32)) &&
-          (e == first || (e[-1] >> 32) != (e[0] >> 32)))
-        out.push_back(SharedEdge{{static_cast<std::uint32_t>(e[0]), static_cast<std::uint32_t>(e[1])},
-                                 {lo, static_cast<std::uint32_t>(e[0] >> 32)}});
+    const std::size_t begin = buckets.start[lo], end = buckets.start[lo + 1];
+    std::uint64_t* bucket = buckets.entry.data() + begin;  // end - begin entries (maybe none)
+    const std::size_t n = end - begin;
+    std::sort(bucket, bucket + n);
+    auto other = [&](std::size_t k) { return bucket[k] >> 32; };
+    // A run of exactly two entries of one other node is an edge two cells share.
+    for (std::size_t k = 0; k + 1 < n; ++k)
+      if (other(k) == other(k + 1) && (k + 2 == n || other(k + 2) != other(k)) && (k == 0 || other(k - 1) != other(k)))
+        out.push_back(SharedEdge{{static_cast<std::uint32_t>(bucket[k]), static_cast<std::uint32_t>(bucket[k + 1])},
+                                 {lo, static_cast<std::uint32_t>(other(k))}});
   }
   return out;
 }

@@ -169,6 +169,9 @@ TEST(BundledData, BadGeoJsonAndWktInputsAreRefusedWithTheirReason) {
       {"bad_parenthesis.wkt", "invalid WKT: Expected ')'"},
       {"bad_bowtie.wkt", "(4 vertices) intersects itself: the edges from ring 1, point 1 and ring 1, point 3 meet"},
       {"bad_infinite.wkt", ":2: ring 2: point 3 has a coordinate that is not a finite number"},
+      {"bad_region_labels_disagree.geojson",
+       "feature 3 and feature 2 are one region (the same outer ring) with different \"region\" labels"},
+      {"bad_region_label_fraction.geojson", "the \"region\" property must be a whole number"},
   };
   std::size_t seen = 0;
   for (const fs::directory_entry& entry : fs::directory_iterator(fs::path(MIXQUAD_SOURCE_DIR) / "data" / "bad")) {
@@ -215,6 +218,31 @@ TEST_F(Readers, PolyGeoJsonAndWktOfOneDomainMeshAlike) {
     EXPECT_EQ(meshes[k].xy, meshes[0].xy);
     EXPECT_EQ(meshes[k].cell_node, meshes[0].cell_node);
   }
+}
+
+// A polygon filling another's hole shares its ring: one loop, an interface between the two
+// regions, each labelled by its feature's "region" property. The same domain as a .poly with
+// region seeds (its loops in the same order) meshes node for node alike, with the same labels.
+TEST(BundledData, PolygonsSharingRingsAreRegionsLikeSeededPolyFaces) {
+  const std::string dir = std::string(MIXQUAD_SOURCE_DIR) + "/data/regions/";
+  mixquad::Options options;
+  options.surface_level = 5;
+  const mixquad::Domain geojson = mixquad::Domain::from_file(dir + "shared_rings.geojson", options);
+  const mixquad::Domain poly = mixquad::Domain::from_file(dir + "shared_rings.poly", options);
+  EXPECT_EQ(geojson.num_loops(), 4u);
+  EXPECT_EQ(geojson.num_interfaces(), 3u);
+  const std::vector<mixquad::DomainRegion> regions = geojson.regions();
+  ASSERT_EQ(regions.size(), 4u);  // the plate, the insert, the insert's core, the island
+  const double insert = 2.3 * 2, core = 0.9 * 0.8;
+  std::map<int, double> area;
+  for (const mixquad::DomainRegion& r : regions) area[r.label] += r.area;
+  EXPECT_NEAR(area.at(2), insert - core, 1e-12);
+  EXPECT_NEAR(area.at(1) + area.at(3), 24 - insert + core, 1e-12);
+  const mixquad::Mesh a = mixquad::generate_mesh(geojson, options).mesh;
+  const mixquad::Mesh b = mixquad::generate_mesh(poly, options).mesh;
+  EXPECT_EQ(a.xy, b.xy);
+  EXPECT_EQ(a.cell_node, b.cell_node);
+  EXPECT_EQ(a.cell_labels(), b.cell_labels());
 }
 
 }  // namespace

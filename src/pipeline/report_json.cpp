@@ -1,8 +1,11 @@
 // --report-json: one run's checker findings, quality summary and stage times as JSON, for
 // regression runs over many inputs that aggregate results without parsing text.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "io/atomic_file.hpp"
 #include "mixquad/mixquad.hpp"
@@ -60,7 +63,7 @@ std::string check_json(const MeshCheckReport& r) {
 
 std::string quality_json(const QualityReport& q) {
   return "{\"quads\": " + number(q.quads) + ", \"triangles\": " + number(q.triangles) +
-         ", \"polygons\": " + number(q.polygons) + ", \"min_angle_deg\": " + number(q.min_angle) +
+         ", \"polygons\": " + number(q.polygons) + ", \"area\": " + number(q.area) + ", \"min_angle_deg\": " + number(q.min_angle) +
          ", \"max_angle_deg\": " + number(q.max_angle) + ", \"min_scaled_jacobian\": " + number(q.min_jacobian) +
          ", \"min_quad_scaled_jacobian\": " + number(q.min_quad_jacobian) +
          ", \"min_angle_histogram\": {\"bin_width_deg\": 10, \"counts\": " + list(q.min_angle_histogram) +
@@ -78,7 +81,17 @@ std::string run_report_json(const std::string& input, const RunOutcome& outcome)
     s += ",\n  \"nodes\": " + number(outcome.result->mesh.num_nodes());
     s += ",\n  \"elements\": " + number(outcome.result->mesh.num_cells());
     s += ",\n  \"leaves\": " + number(st.leaves) + ",\n  \"max_level\": " + std::to_string(st.max_level);
-    s += ",\n  \"quality\": " + quality_json(quality_report(outcome.result->mesh));
+    const Mesh& mesh = outcome.result->mesh;
+    s += ",\n  \"quality\": " + quality_json(quality_report(mesh));
+    // Per region label (labels in increasing order): the same summary over its cells.
+    std::vector<std::int32_t> labels = mesh.region_label;
+    std::sort(labels.begin(), labels.end());
+    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    s += ",\n  \"regions\": [";
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      s += std::string(i ? ", " : "") + "{\"label\": " + std::to_string(labels[i]) +
+           ", \"quality\": " + quality_json(quality_report(mesh, &labels[i])) + "}";
+    s += "]";
     s += ",\n  \"stage_seconds\": {";
     for (std::size_t i = 0; i < st.stages.size(); ++i)
       s += (i ? ", " : "") + quoted(st.stages[i].stage) + ": " + number(st.stages[i].seconds);

@@ -265,7 +265,30 @@ PyMesh run(const mixquad::cli::Request& request, const mixquad::InputPolylines* 
   }
 }
 
-PyMesh mesh(const py::object& domain, const py::object& holes, const py::kwargs& options) {
+// Region seeds for loops given as arrays: (x, y, label) or (x, y, label, max_area) each.
+std::vector<mixquad::RegionSeed> seeds_of(const py::object& regions) {
+  std::vector<mixquad::RegionSeed> seeds;
+  if (regions.is_none()) return seeds;
+  if (!is_sequence(regions)) throw py::type_error("mixquad.mesh: regions must be a list of (x, y, label[, max_area])");
+  for (const py::handle item : regions) {
+    const py::sequence seed = py::reinterpret_borrow<py::sequence>(item);
+    if (!is_sequence(item) || (seed.size() != 3 && seed.size() != 4))
+      throw py::value_error("mixquad.mesh: each region is (x, y, label) or (x, y, label, max_area)");
+    mixquad::RegionSeed r;
+    r.point = {seed[0].cast<double>(), seed[1].cast<double>()};
+    const py::object label = seed[2];
+    if (!py::isinstance<py::int_>(label)) throw py::value_error("mixquad.mesh: a region's label must be an int");
+    const long long value = label.cast<long long>();
+    if (value < -1'000'000'000 || value > 1'000'000'000)
+      throw py::value_error("mixquad.mesh: a region's label must be at most 1e9 in magnitude");
+    r.label = static_cast<std::int32_t>(value);
+    if (seed.size() == 4) r.max_area = std::max(0.0, seed[3].cast<double>());
+    seeds.push_back(r);
+  }
+  return seeds;
+}
+
+PyMesh mesh(const py::object& domain, const py::object& holes, const py::object& regions, const py::kwargs& options) {
   const bool from_file = py::isinstance<py::str>(domain) || py::hasattr(domain, "__fspath__");
   const std::string source = from_file ? py::str(py::module_::import("os").attr("fspath")(domain)).cast<std::string>()
                                        : std::string("<loops>");
@@ -281,6 +304,8 @@ PyMesh mesh(const py::object& domain, const py::object& holes, const py::kwargs&
   }
   if (from_file) {
     if (!holes.is_none()) throw py::value_error("mixquad.mesh: holes= goes with loops given as arrays, not with a file");
+    if (!regions.is_none())
+      throw py::value_error("mixquad.mesh: regions= goes with loops given as arrays (a file has its own)");
     return run(request, nullptr);
   }
   if (!is_sequence(domain)) throw py::type_error("mixquad.mesh: domain must be a file path or a list of (n, 2) arrays");
@@ -294,6 +319,7 @@ PyMesh mesh(const py::object& domain, const py::object& holes, const py::kwargs&
   } catch (const mixquad::InputError& e) {
     throw py::value_error(e.what());
   }
+  input.region_seeds = seeds_of(regions);
   return run(request, &input);
 }
 
@@ -321,10 +347,12 @@ PYBIND11_MODULE(mixquad, m) {
         return "<mixquad.Mesh: " + std::to_string(p.mesh().num_nodes()) + " nodes, " +
                std::to_string(p.mesh().num_cells()) + " cells>";
       });
-  m.def("mesh", &mesh, py::arg("domain"), py::arg("holes") = py::none(),
-        "mesh(domain, holes=None, **options) -> Mesh\n\n"
+  m.def("mesh", &mesh, py::arg("domain"), py::arg("holes") = py::none(), py::arg("regions") = py::none(),
+        "mesh(domain, holes=None, regions=None, **options) -> Mesh\n\n"
         "domain: a file path (.poly, .mdl, .off, .geojson, .json, .wkt) or a list of loops, each an\n"
-        "(n, 2) array (closing point optional); holes: hole points for loops given as arrays.\n"
+        "(n, 2) array (closing point optional); holes: hole points for loops given as arrays;\n"
+        "regions: region seeds for them, (x, y, label) or (x, y, label, max_area) each (a loop with\n"
+        "a seed on both sides is an interface; cell_data['region'] gives each cell's label).\n"
         "options: the command line's long options with '_' for '-', e.g. surface=6, all=3,\n"
         "kernel='epeck', smooth=False, size_at=[(0, 0, 0.1)], region=('r.poly', 7).\n"
         "Bad input raises ValueError with the command line's one-line message.");

@@ -96,6 +96,17 @@ if ! "$bin" -p "$src/data/a.poly" -s 4 -u "$tmp/fine" -v --quiet --report-json "
 elif [ -x /usr/bin/python3 ] && ! /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1])); assert r['elements'] > 0 and r['quality']['min_angle_deg'] > 0 and 'fit boundary' in r['stage_seconds']" "$tmp/fine.json"; then
   fail "--report-json" "not the JSON documented"
 else passed=$((passed + 1)); fi
+# Regions: lonso's two labels in the report, with their areas (2.5 inside the hexagon).
+if ! "$bin" -p "$src/data/regions/lonso.poly" -s 4 -u "$tmp/lonso" --quiet --report-json "$tmp/lonso.json"; then
+  fail "--report-json regions" "lonso.poly was not meshed"
+elif [ -x /usr/bin/python3 ] && ! /usr/bin/python3 -c "
+import json, sys
+r = json.load(open(sys.argv[1]))
+labels = [g['label'] for g in r['regions']]
+areas = {g['label']: g['quality']['area'] for g in r['regions']}
+assert labels == [1, 2] and abs(areas[2] - 2.5) < 1e-12 and abs(areas[1] - 5.5) < 1e-12, r['regions']" "$tmp/lonso.json"; then
+  fail "--report-json regions" "$(grep -o '"regions".*' "$tmp/lonso.json" | head -c 300)"
+else passed=$((passed + 1)); fi
 [ $have_checker -eq 1 ] || echo "note: meshcheck.py not run (needs /usr/bin/python3 with numpy and ../shared)"
 echo "end_to_end: $passed passed, $failed failed"
 [ $failed -eq 0 ]

@@ -1,6 +1,7 @@
 // The output mesh: plain data, flat arrays.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -17,8 +18,9 @@ struct Mesh {
   std::vector<std::uint32_t> cell_node;    // counter-clockwise node lists
   std::vector<std::uint8_t> cell_level;    // quadtree level of the leaf the cell came from
   std::vector<std::uint32_t> cell_leaf;    // index of that leaf in the final quadtree, or kNoLeaf
-  // Regions: the faces of the domain the input's loops bound (one without interfaces). Each
-  // cell lies in one; a region's label is its seed's (Triangle's regional attribute), 0 without.
+  // Regions: the faces of the domain the input's loops bound (each outer loop's inside, less the
+  // loops in it; an interface separates two). Each cell lies in one; a region's label is its
+  // seed's (Triangle's regional attribute), 0 without.
   std::vector<std::uint32_t> cell_region;  // per cell: its region
   std::vector<std::int32_t> region_label{0};  // per region
 
@@ -52,6 +54,13 @@ struct Mesh {
     for (const std::int32_t label : region_label)
       if (label != 0) return true;
     return false;
+  }
+  // The labels in increasing order, each once.
+  std::vector<std::int32_t> distinct_labels() const {
+    std::vector<std::int32_t> labels = region_label;
+    std::sort(labels.begin(), labels.end());
+    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    return labels;
   }
   std::vector<std::int32_t> cell_labels() const {
     std::vector<std::int32_t> labels(num_cells());

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "mixquad/mesh.hpp"
 
@@ -31,8 +32,12 @@ struct QualityReport {
 };
 
 QualityReport quality_report(const Mesh& mesh);
-// The same over the cells of one region label (every cell when label is null).
-QualityReport quality_report(const Mesh& mesh, const std::int32_t* label);
+// The same per region label, labels in increasing order, in one pass over the cells.
+struct LabelQuality {
+  std::int32_t label = 0;
+  QualityReport quality;
+};
+std::vector<LabelQuality> quality_by_label(const Mesh& mesh);
 // A few lines of text: counts, extremes and both histograms.
 std::string format_quality_report(const QualityReport& report);
 // One line per region label: cells, quads, triangles, area, smallest angle and scaled Jacobian.

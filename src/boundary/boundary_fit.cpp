@@ -214,7 +214,8 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
     }
     out.add_cell(ids, ids + 3, band_cell_level(tree, tri, t), kNoLeaf, region_index(region));
   }
-  // A core node on the boundary may slide: the core cells registered it as free.
+  // A core node on the core's edge takes the band's motion (sliding along its chord, or fixed
+  // at a vertex): the core cells registered it as fixed.
   for (std::size_t p = 0; p < band.mesh_node.size(); ++p)
     if (band.mesh_node[p] != kNone && new_id[band.mesh_node[p]] != kNone) fitted.motion[new_id[band.mesh_node[p]]] = band.motion[p];
   fitted.boundary_points_added = band.projected;

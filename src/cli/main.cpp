@@ -34,8 +34,10 @@ void print_summary(const mixquad::cli::Request& request, const mixquad::Domain& 
   std::printf("mixquad %s: %s\n", mixquad::version(), request.input.c_str());
   std::printf("  domain    %zu loops, %zu vertices, %zu sharp features, area %.6g", domain.num_loops(),
               domain.num_vertices(), domain.num_features(), domain.area());
-  if (domain.regions().size() > 1)
-    std::printf(", %zu regions (%zu interfaces)", domain.regions().size(), domain.num_interfaces());
+  const std::vector<mixquad::DomainRegion> regions = domain.regions();
+  const bool labelled = std::any_of(regions.begin(), regions.end(), [](const mixquad::DomainRegion& r) { return r.label != 0; });
+  if (labelled || domain.num_interfaces() > 0)
+    std::printf(", %zu regions (%zu interfaces)", regions.size(), domain.num_interfaces());
   std::printf("\n");
   std::printf("  quadtree  %zu leaves, deepest level %d\n", s.leaves, s.max_level);
   std::printf("  mesh      %zu nodes, %zu elements: %zu quads (%.1f %%), %zu triangles", result.mesh.num_nodes(), cells,

@@ -313,7 +313,7 @@ void CgalGeometry<K>::build_boundary(const InputPolylines& input, const LoopNest
   for (std::size_t k = 0; k < n; ++k) {
     if (!included[k]) continue;
     region_of_face[k] = static_cast<std::int32_t>(b.regions.size());
-    b.regions.push_back(Region{0, 0.0, 0.0, 0});
+    b.regions.push_back(Region{0, 0.0, 0.0});
   }
   if (b.regions.empty()) throw InputError(input.file, 0, "the domain is empty (every face is a hole)");
   std::vector<int> new_index(n, -1);
@@ -347,7 +347,6 @@ void CgalGeometry<K>::build_boundary(const InputPolylines& input, const LoopNest
     b.loop_offset.push_back(static_cast<std::uint32_t>(b.points.size()));
     b.left_region.push_back(ccw ? inside : outside);
     b.right_region.push_back(ccw ? outside : kNoRegion);
-    if (inside != kNoRegion) b.regions[inside].outer_loop = loop_id;
     loop_depth_.push_back(nesting.depth[k]);
     loop_inside_region_.push_back(inside);
   }

@@ -29,7 +29,6 @@ struct Region {
   std::int32_t label = 0;     // its seed's label (Triangle's regional attribute), 0 without one
   double max_area = 0.0;      // its seed's element area bound, 0 for none
   double area = 0.0;
-  std::uint32_t outer_loop = 0;  // the loop around it
 };
 
 // The validated, oriented domain boundary. Every loop has the domain on its left; an

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
+#include <cmath>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -90,9 +90,11 @@ class GeoJsonReader {
     if (properties == feature.end() || !properties->is_object()) return 0;
     const auto region = properties->find("region");
     if (region == properties->end() || region->is_null()) return 0;
-    if (!region->is_number_integer() || std::abs(region->get<std::int64_t>()) > 1'000'000'000)
+    // Read as a double (2.0 is the label 2, as in a .poly file), then bounded.
+    const double label = region->is_number() ? region->get<double>() : 0.5;
+    if (!(std::abs(label) <= 1e9) || label != std::floor(label))
       fail(place, "the \"region\" property must be a whole number of at most 1e9 (it labels the region's elements)");
-    return static_cast<std::int32_t>(region->get<std::int64_t>());
+    return static_cast<std::int32_t>(label);
   }
 
   void read_geometry(const json& geometry, const std::string& type, const std::string& place, std::int32_t label) {

@@ -16,29 +16,27 @@ namespace {
 // the labels where every label is, and otherwise the labels shifted to start at 1;
 // $PhysicalNames names each group "region <label>". A mesh without labels is one surface in
 // group 1, with no names.
-std::uint32_t num_surfaces(const Mesh& mesh) {
-  return mesh.has_regions() ? static_cast<std::uint32_t>(mesh.num_regions()) : 1;
-}
-std::uint32_t surface_index(const Mesh& mesh, std::size_t c) { return mesh.has_regions() ? mesh.cell_region[c] : 0; }
 int surface_tag(std::uint32_t surface) { return static_cast<int>(surface) + 1; }
 
 struct PhysicalGroups {
+  bool named = false;                 // the mesh has regions: surfaces per region, names
   int shift = 0;                      // group tag = label + shift
   std::vector<std::int32_t> labels;   // distinct, sorted
   int tag(std::int32_t label) const { return label + shift; }
+  std::uint32_t num_surfaces(const Mesh& mesh) const { return named ? static_cast<std::uint32_t>(mesh.num_regions()) : 1; }
+  std::uint32_t surface(const Mesh& mesh, std::size_t c) const { return named ? mesh.cell_region[c] : 0; }
 };
 
 PhysicalGroups physical_groups(const Mesh& mesh) {
   PhysicalGroups groups;
-  groups.labels = mesh.region_label;
-  std::sort(groups.labels.begin(), groups.labels.end());
-  groups.labels.erase(std::unique(groups.labels.begin(), groups.labels.end()), groups.labels.end());
+  groups.named = mesh.has_regions();
+  groups.labels = mesh.distinct_labels();
   groups.shift = groups.labels.front() >= 1 ? 0 : 1 - groups.labels.front();
   return groups;
 }
 
-void write_physical_names(const Mesh& mesh, const PhysicalGroups& groups, detail::OutputFile& out) {
-  if (!mesh.has_regions()) return;
+void write_physical_names(const PhysicalGroups& groups, detail::OutputFile& out) {
+  if (!groups.named) return;
   out << "$PhysicalNames\n" << groups.labels.size() << '\n';
   for (const std::int32_t label : groups.labels) out << "2 " << groups.tag(label) << " \"region " << label << "\"\n";
   out << "$EndPhysicalNames\n";
@@ -90,8 +88,8 @@ void write_entities(const Mesh& mesh, const PhysicalGroups& groups, detail::Outp
   }
   // No points, curves or volumes; one surface per region, each with the mesh's bounding box,
   // its physical tag and no bounding curves.
-  out << "$Entities\n0 0 " << num_surfaces(mesh) << " 0\n";
-  for (std::uint32_t r = 0; r < num_surfaces(mesh); ++r)
+  out << "$Entities\n0 0 " << groups.num_surfaces(mesh) << " 0\n";
+  for (std::uint32_t r = 0; r < groups.num_surfaces(mesh); ++r)
     out << surface_tag(r) << ' ' << lo[0] << ' ' << lo[1] << " 0 " << hi[0] << ' ' << hi[1] << " 0 1 "
         << groups.tag(mesh.region_label[r]) << " 0\n";
   out << "$EndEntities\n";
@@ -115,10 +113,10 @@ void write_nodes41(const Mesh& mesh, detail::OutputFile& out) {
 
 // One block per region and element type present (a block holds one type of one surface),
 // triangles first in each region; returns the cells in the order written.
-std::vector<std::size_t> write_elements41(const Mesh& mesh, detail::OutputFile& out) {
-  std::vector<std::vector<std::size_t>> blocks(2 * num_surfaces(mesh));
+std::vector<std::size_t> write_elements41(const Mesh& mesh, const PhysicalGroups& groups, detail::OutputFile& out) {
+  std::vector<std::vector<std::size_t>> blocks(2 * groups.num_surfaces(mesh));
   for (std::size_t c = 0; c < mesh.num_cells(); ++c)
-    blocks[2 * surface_index(mesh, c) + (mesh.cell_type(c) == CellType::Triangle ? 0 : 1)].push_back(c);
+    blocks[2 * groups.surface(mesh, c) + (mesh.cell_type(c) == CellType::Triangle ? 0 : 1)].push_back(c);
   const auto written = static_cast<std::size_t>(
       std::count_if(blocks.begin(), blocks.end(), [](const std::vector<std::size_t>& b) { return !b.empty(); }));
   const std::size_t m = mesh.num_cells();
@@ -147,7 +145,7 @@ void write_gmsh22(const Mesh& mesh, const std::string& path, const CellQualityDa
   detail::OutputFile out(path);
   write_header(out, "2.2");
   const PhysicalGroups groups = physical_groups(mesh);
-  write_physical_names(mesh, groups, out);
+  write_physical_names(groups, out);
   out << "$Nodes\n" << mesh.num_nodes() << '\n';
   for (std::size_t i = 0; i < mesh.num_nodes(); ++i) {
     out << i + 1 << ' ';
@@ -157,7 +155,7 @@ void write_gmsh22(const Mesh& mesh, const std::string& path, const CellQualityDa
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
     // tag, type, 2 tags (physical, elementary), nodes
     out << c + 1 << ' ' << gmsh_element_type(mesh.cell_type(c)) << " 2 " << groups.tag(mesh.cell_label(c)) << ' '
-        << surface_tag(surface_index(mesh, c));
+        << surface_tag(groups.surface(mesh, c));
     write_element_nodes(mesh, c, out);
   }
   out << "$EndElements\n";
@@ -175,10 +173,10 @@ void write_gmsh41(const Mesh& mesh, const std::string& path, const CellQualityDa
   detail::OutputFile out(path);
   write_header(out, "4.1");
   const PhysicalGroups groups = physical_groups(mesh);
-  write_physical_names(mesh, groups, out);
+  write_physical_names(groups, out);
   write_entities(mesh, groups, out);
   write_nodes41(mesh, out);
-  const std::vector<std::size_t> order = write_elements41(mesh, out);
+  const std::vector<std::size_t> order = write_elements41(mesh, groups, out);
   if (quality) write_quality(*quality, order, out);
   out.commit();
 }

@@ -9,6 +9,7 @@ namespace {
 // One section per element type, omitted when empty: each line lists the 1-based nodes, then
 // the element's reference: its region label where the mesh has regions, else its quadtree level.
 void write_section(const Mesh& mesh, CellType type, const char* keyword, detail::OutputFile& out) {
+  const bool labels = mesh.has_regions();
   std::size_t count = 0;
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) count += mesh.cell_type(c) == type;
   if (count == 0) return;
@@ -16,7 +17,7 @@ void write_section(const Mesh& mesh, CellType type, const char* keyword, detail:
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
     if (mesh.cell_type(c) != type) continue;
     for (std::size_t k = 0; k < mesh.cell_size(c); ++k) out << mesh.cell_begin(c)[k] + 1 << ' ';
-    out << (mesh.has_regions() ? mesh.cell_label(c) : int{mesh.cell_level[c]}) << '\n';
+    out << (labels ? mesh.cell_label(c) : int{mesh.cell_level[c]}) << '\n';
   }
 }
 

@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <limits>
 #include <ostream>
+#include <vector>
 
 #include "atomic_file.hpp"
 #include "mixquad/writers.hpp"
@@ -49,17 +50,13 @@ class Frame {
   double scale_ = 1.0;
 };
 
-// One path with a closed subpath per element of the type in the region label ("M x y x y ...
-// Z": the pairs after a moveto are implicit linetos).
-void write_elements(const Mesh& mesh, const Frame& frame, CellType type, std::int32_t label, const char* fill,
+// One path with a closed subpath per listed cell ("M x y x y ... Z": the pairs after a moveto
+// are implicit linetos).
+void write_elements(const Mesh& mesh, const Frame& frame, const std::vector<std::size_t>& cells, const char* fill,
                     std::ostream& out) {
-  bool open = false;
-  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
-    if (mesh.cell_type(c) != type || mesh.cell_label(c) != label) continue;
-    if (!open) {
-      out << "<path fill=\"" << fill << "\" d=\"";
-      open = true;
-    }
+  if (cells.empty()) return;
+  out << "<path fill=\"" << fill << "\" d=\"";
+  for (const std::size_t c : cells) {
     out << 'M';
     for (std::size_t k = 0; k < mesh.cell_size(c); ++k) {
       const std::uint32_t v = mesh.cell_begin(c)[k];
@@ -68,22 +65,28 @@ void write_elements(const Mesh& mesh, const Frame& frame, CellType type, std::in
     }
     out << 'Z';
   }
-  if (open) out << "\"/>\n";
+  out << "\"/>\n";
 }
 
-// A colour per region label (the labels in increasing order take the palette's colours in
-// turn): quads in a light tint, triangles and polygons in a darker one of the same hue.
-void write_regions(const Mesh& mesh, const Frame& frame, std::ostream& out) {
+// The cells grouped by (colour, type): quads, triangles and polygons by type alone, or where
+// the mesh has regions, by label first (the labels in increasing order take the palette's
+// colours in turn), quads in a light tint, triangles and polygons in a darker one of its hue.
+void write_cells(const Mesh& mesh, const Frame& frame, std::ostream& out) {
   static const char* const kQuadTint[] = {"#c6dbef", "#fdd0a2", "#c7e9c0", "#dadaeb", "#fcbba1", "#d9d9d9", "#f2e6a6", "#c7eae5"};
   static const char* const kTriangleTint[] = {"#6baed6", "#fd8d3c", "#74c476", "#9e9ac8", "#fb6a4a", "#969696", "#d9c23c", "#5ab4ac"};
-  std::vector<std::int32_t> labels = mesh.region_label;
-  std::sort(labels.begin(), labels.end());
-  labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+  const bool by_label = mesh.has_regions();
+  const std::vector<std::int32_t> labels = by_label ? mesh.distinct_labels() : std::vector<std::int32_t>{0};
+  std::vector<std::size_t> slot(mesh.num_regions(), 0);  // per region: its label's place
+  for (std::size_t r = 0; by_label && r < slot.size(); ++r)
+    slot[r] = static_cast<std::size_t>(std::lower_bound(labels.begin(), labels.end(), mesh.region_label[r]) - labels.begin());
+  auto kind = [&](std::size_t c) { return mesh.cell_type(c) == CellType::Quad ? 0 : mesh.cell_type(c) == CellType::Triangle ? 1 : 2; };
+  std::vector<std::vector<std::size_t>> groups(3 * labels.size());
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) groups[3 * slot[mesh.cell_region[c]] + kind(c)].push_back(c);
   for (std::size_t k = 0; k < labels.size(); ++k) {
     const std::size_t colour = k % (sizeof kQuadTint / sizeof kQuadTint[0]);
-    write_elements(mesh, frame, CellType::Quad, labels[k], kQuadTint[colour], out);
-    write_elements(mesh, frame, CellType::Triangle, labels[k], kTriangleTint[colour], out);
-    write_elements(mesh, frame, CellType::Polygon, labels[k], kTriangleTint[colour], out);
+    write_elements(mesh, frame, groups[3 * k], by_label ? kQuadTint[colour] : "#cfe3f3", out);
+    write_elements(mesh, frame, groups[3 * k + 1], by_label ? kTriangleTint[colour] : "#f4c28f", out);
+    write_elements(mesh, frame, groups[3 * k + 2], by_label ? kTriangleTint[colour] : "#c7e9c0", out);
   }
 }
 
@@ -123,13 +126,7 @@ void write_svg(const Mesh& mesh, const InputPolylines* input, const std::string&
       << frame.height() << "\" viewBox=\"0 0 " << frame.width() << ' ' << frame.height() << "\">\n";
   out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   out << "<g stroke=\"#444444\" stroke-width=\"0.5\" stroke-linejoin=\"round\">\n";
-  if (mesh.has_regions()) {
-    write_regions(mesh, frame, out);
-  } else {
-    write_elements(mesh, frame, CellType::Quad, 0, "#cfe3f3", out);
-    write_elements(mesh, frame, CellType::Triangle, 0, "#f4c28f", out);
-    write_elements(mesh, frame, CellType::Polygon, 0, "#c7e9c0", out);
-  }
+  write_cells(mesh, frame, out);
   out << "</g>\n";
   if (input) write_input(*input, frame, out);
   out << "</svg>\n";

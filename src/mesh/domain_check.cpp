@@ -91,8 +91,8 @@ RegionSplitMesh split_by_region(const Mesh& m) {
 // The regions whose outline is not closed into one loop per input loop around them: around
 // each region, every node must have two edges, and the loops must number as the input loops
 // with the region on one side.
-std::vector<char> misfit_outlines(const RegionSplitMesh& split, const Boundary& b) {
-  const std::vector<std::array<std::uint32_t, 2>> edges = mesh_edges(split.mesh).boundary;
+std::vector<char> misfit_outlines(const RegionSplitMesh& split, const std::vector<std::array<std::uint32_t, 2>>& edges,
+                                  const Boundary& b) {
   std::vector<std::size_t> found(b.regions.size(), 0), expected(b.regions.size(), 0);
   std::vector<char> open(b.regions.size(), 0);
   visit_edge_loops(split.node.size(), edges, [&](std::uint32_t n, std::uint32_t degree, bool stands_for_loop) {
@@ -121,6 +121,17 @@ double area_tolerance(double perimeter, double area, double node_tolerance) {
   return std::clamp(perimeter * node_tolerance / area, MeshCheckReport{}.area_tolerance, kMaxAreaTolerance);
 }
 
+// Whether the mesh's regions are the domain's: a region per cell, each in range, and the
+// domain's labels. The region checks below read them unchecked.
+bool regions_match(const Mesh& mesh, const Boundary& b) {
+  if (mesh.cell_region.size() != mesh.num_cells() || mesh.region_label.size() != b.regions.size()) return false;
+  for (std::size_t k = 0; k < b.regions.size(); ++k)
+    if (mesh.region_label[k] != b.regions[k].label) return false;
+  for (const std::uint32_t region : mesh.cell_region)
+    if (region >= b.regions.size()) return false;
+  return true;
+}
+
 }  // namespace
 
 MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
@@ -129,19 +140,24 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
   MeshCheckReport r = check_mesh(mesh, length_tolerance(b), edges);
   r.input_loops = b.num_outer_loops();
   boundary_loops(mesh, edges, r);
+  if (!regions_match(mesh, b)) {
+    // Regions that are not the domain's cannot be checked one by one: the mesh is refused.
+    r.misfit_regions = std::max<std::size_t>(b.regions.size(), 1);
+    return r;
+  }
 
   // Nodes on the boundary or on an interface: on the edges around the regions.
   const bool several = b.regions.size() > 1;
   RegionSplitMesh split;
   std::vector<char> misfit(b.regions.size(), 0);
-  if (several) {
-    split = split_by_region(mesh);
-    misfit = misfit_outlines(split, b);
-  }
   std::vector<char> on_boundary(mesh.num_nodes(), 0);
   for (const auto& [a, c] : edges) on_boundary[a] = on_boundary[c] = 1;
-  if (several)
-    for (const auto& [a, c] : mesh_edges(split.mesh).boundary) on_boundary[split.node[a]] = on_boundary[split.node[c]] = 1;
+  if (several) {
+    split = split_by_region(mesh);
+    const std::vector<std::array<std::uint32_t, 2>> outlines = mesh_edges(split.mesh).boundary;
+    misfit = misfit_outlines(split, outlines, b);
+    for (const auto& [a, c] : outlines) on_boundary[split.node[a]] = on_boundary[split.node[c]] = 1;
+  }
 
   // Those nodes within a few rounding errors of the polyline (they are constructed on it).
   const double diag = std::hypot(b.xmax - b.xmin, b.ymax - b.ymin);
@@ -167,12 +183,7 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
 
   std::vector<double> region_area(b.regions.size(), 0.0);
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
-    const double area = cell_signed_area(mesh, c);
-    if (mesh.cell_region[c] >= region_area.size()) {
-      ++r.cells_outside;
-      continue;
-    }
-    region_area[mesh.cell_region[c]] += area;
+    region_area[mesh.cell_region[c]] += cell_signed_area(mesh, c);
     // Only cells at the boundary or an interface can lie outside their region: with the
     // outlines closed, on the polyline and one loop per input loop, and the areas right, a cell
     // away from them that lay outside would bring edges of its own around the region, and one

@@ -1,14 +1,13 @@
 // --report-json: one run's checker findings, quality summary and stage times as JSON, for
 // regression runs over many inputs that aggregate results without parsing text.
-#include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "io/atomic_file.hpp"
 #include "mixquad/mixquad.hpp"
+#include "mixquad/quality.hpp"
 
 namespace mixquad {
 
@@ -84,13 +83,11 @@ std::string run_report_json(const std::string& input, const RunOutcome& outcome)
     const Mesh& mesh = outcome.result->mesh;
     s += ",\n  \"quality\": " + quality_json(quality_report(mesh));
     // Per region label (labels in increasing order): the same summary over its cells.
-    std::vector<std::int32_t> labels = mesh.region_label;
-    std::sort(labels.begin(), labels.end());
-    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    const std::vector<LabelQuality> by_label = quality_by_label(mesh);
     s += ",\n  \"regions\": [";
-    for (std::size_t i = 0; i < labels.size(); ++i)
-      s += std::string(i ? ", " : "") + "{\"label\": " + std::to_string(labels[i]) +
-           ", \"quality\": " + quality_json(quality_report(mesh, &labels[i])) + "}";
+    for (std::size_t i = 0; i < by_label.size(); ++i)
+      s += std::string(i ? ", " : "") + "{\"label\": " + std::to_string(by_label[i].label) +
+           ", \"quality\": " + quality_json(by_label[i].quality) + "}";
     s += "]";
     s += ",\n  \"stage_seconds\": {";
     for (std::size_t i = 0; i < st.stages.size(); ++i)

@@ -266,14 +266,15 @@ PyMesh run(const mixquad::cli::Request& request, const mixquad::InputPolylines* 
 }
 
 // Region seeds for loops given as arrays: (x, y, label) or (x, y, label, max_area) each.
-std::vector<mixquad::RegionSeed> seeds_of(const py::object& regions) {
+std::vector<mixquad::RegionSeed> seeds_of(const py::object& region_seeds) {
   std::vector<mixquad::RegionSeed> seeds;
-  if (regions.is_none()) return seeds;
-  if (!is_sequence(regions)) throw py::type_error("mixquad.mesh: regions must be a list of (x, y, label[, max_area])");
-  for (const py::handle item : regions) {
+  if (region_seeds.is_none()) return seeds;
+  if (!is_sequence(region_seeds))
+    throw py::type_error("mixquad.mesh: region_seeds must be a list of (x, y, label[, max_area])");
+  for (const py::handle item : region_seeds) {
     const py::sequence seed = py::reinterpret_borrow<py::sequence>(item);
     if (!is_sequence(item) || (seed.size() != 3 && seed.size() != 4))
-      throw py::value_error("mixquad.mesh: each region is (x, y, label) or (x, y, label, max_area)");
+      throw py::value_error("mixquad.mesh: each region seed is (x, y, label) or (x, y, label, max_area)");
     mixquad::RegionSeed r;
     r.point = {seed[0].cast<double>(), seed[1].cast<double>()};
     const py::object label = seed[2];
@@ -288,7 +289,8 @@ std::vector<mixquad::RegionSeed> seeds_of(const py::object& regions) {
   return seeds;
 }
 
-PyMesh mesh(const py::object& domain, const py::object& holes, const py::object& regions, const py::kwargs& options) {
+PyMesh mesh(const py::object& domain, const py::object& holes, const py::object& region_seeds,
+            const py::kwargs& options) {
   const bool from_file = py::isinstance<py::str>(domain) || py::hasattr(domain, "__fspath__");
   const std::string source = from_file ? py::str(py::module_::import("os").attr("fspath")(domain)).cast<std::string>()
                                        : std::string("<loops>");
@@ -304,8 +306,8 @@ PyMesh mesh(const py::object& domain, const py::object& holes, const py::object&
   }
   if (from_file) {
     if (!holes.is_none()) throw py::value_error("mixquad.mesh: holes= goes with loops given as arrays, not with a file");
-    if (!regions.is_none())
-      throw py::value_error("mixquad.mesh: regions= goes with loops given as arrays (a file has its own)");
+    if (!region_seeds.is_none())
+      throw py::value_error("mixquad.mesh: region_seeds= goes with loops given as arrays (a file has its own)");
     return run(request, nullptr);
   }
   if (!is_sequence(domain)) throw py::type_error("mixquad.mesh: domain must be a file path or a list of (n, 2) arrays");
@@ -319,7 +321,7 @@ PyMesh mesh(const py::object& domain, const py::object& holes, const py::object&
   } catch (const mixquad::InputError& e) {
     throw py::value_error(e.what());
   }
-  input.region_seeds = seeds_of(regions);
+  input.region_seeds = seeds_of(region_seeds);
   return run(request, &input);
 }
 
@@ -347,12 +349,13 @@ PYBIND11_MODULE(mixquad, m) {
         return "<mixquad.Mesh: " + std::to_string(p.mesh().num_nodes()) + " nodes, " +
                std::to_string(p.mesh().num_cells()) + " cells>";
       });
-  m.def("mesh", &mesh, py::arg("domain"), py::arg("holes") = py::none(), py::arg("regions") = py::none(),
-        "mesh(domain, holes=None, regions=None, **options) -> Mesh\n\n"
+  m.def("mesh", &mesh, py::arg("domain"), py::arg("holes") = py::none(), py::arg("region_seeds") = py::none(),
+        "mesh(domain, holes=None, region_seeds=None, **options) -> Mesh\n\n"
         "domain: a file path (.poly, .mdl, .off, .geojson, .json, .wkt) or a list of loops, each an\n"
         "(n, 2) array (closing point optional); holes: hole points for loops given as arrays;\n"
-        "regions: region seeds for them, (x, y, label) or (x, y, label, max_area) each (a loop with\n"
-        "a seed on both sides is an interface; cell_data['region'] gives each cell's label).\n"
+        "region_seeds: their region seeds, (x, y, label) or (x, y, label, max_area) each (a seeded\n"
+        "face is domain, so a seed inside a nested loop makes it an interface; cell_data['region']\n"
+        "gives each cell's label).\n"
         "options: the command line's long options with '_' for '-', e.g. surface=6, all=3,\n"
         "kernel='epeck', smooth=False, size_at=[(0, 0, 0.1)], region=('r.poly', 7).\n"
         "Bad input raises ValueError with the command line's one-line message.");

@@ -9,6 +9,14 @@ namespace {
 Location classify_empty(const Lattice& lattice, const Quadrant& q, const Geometry& geometry) {
   return geometry.contains(lattice.center(q)) ? Location::Inside : Location::Outside;
 }
+
+// Appends the segments touching the closed box, found with the segment tree (`near` is scratch).
+void append_touching_segments(const Geometry& geometry, const Box& box, std::vector<std::uint32_t>& near,
+                              std::vector<std::uint32_t>& out) {
+  near.clear();
+  geometry.segments_near_box(box, near);
+  geometry.filter_segments_meeting_closed_box(box, near.data(), near.data() + near.size(), out);
+}
 }  // namespace
 
 void classify_children(const Quadtree& tree, std::size_t leaf, const Geometry& geometry, ChildBuffer& out) {
@@ -23,14 +31,9 @@ void classify_children(const Quadtree& tree, std::size_t leaf, const Geometry& g
     if (parent.location == Location::Crossing) {
       geometry.filter_segments_in_open_box(tree.lattice.box(c), first, last, out.segs);
       c.location = out.segs.size() > begin ? Location::Crossing : classify_empty(tree.lattice, c, geometry);
-      if (c.location == Location::Inside) {
-        // A segment may touch the child along the parent's side without crossing the parent,
-        // so the parent's list does not have it: the child asks the segment tree.
-        out.near.clear();
-        geometry.segments_near_box(tree.lattice.box(c), out.near);
-        geometry.filter_segments_meeting_closed_box(tree.lattice.box(c), out.near.data(),
-                                                    out.near.data() + out.near.size(), out.segs);
-      }
+      // A segment may touch the child along the parent's side without crossing the parent,
+      // so the parent's list does not have it: the child asks the segment tree.
+      if (c.location == Location::Inside) append_touching_segments(geometry, tree.lattice.box(c), out.near, out.segs);
     } else if (first != last) {
       // An inside parent's list is every segment touching it, so also those touching c.
       geometry.filter_segments_meeting_closed_box(tree.lattice.box(c), first, last, out.segs);
@@ -50,8 +53,7 @@ void push_classified(Quadtree& tree, Quadrant q, const Geometry& geometry, std::
   q.location = !segs.empty() ? Location::Crossing : classify_empty(tree.lattice, q, geometry);
   if (q.location == Location::Inside) {
     std::vector<std::uint32_t> near;
-    geometry.segments_near_box(tree.lattice.box(q), near);
-    geometry.filter_segments_meeting_closed_box(tree.lattice.box(q), near.data(), near.data() + near.size(), segs);
+    append_touching_segments(geometry, tree.lattice.box(q), near, segs);
   }
   if (q.location != Location::Outside) tree.push(q, segs.data(), segs.data() + segs.size());
 }

@@ -72,24 +72,39 @@ double cell_scaled_jacobian(const Mesh& mesh, std::size_t cell) {
   return scaled_jacobian(mesh.xy.data(), mesh.cell_begin(cell), mesh.cell_size(cell));
 }
 
-QualityReport quality_report(const Mesh& mesh) { return quality_report(mesh, nullptr); }
+namespace {
 
-QualityReport quality_report(const Mesh& mesh, const std::int32_t* label) {
+void add_cell(const Mesh& mesh, std::size_t c, QualityReport& r) {
+  const double lo = cell_min_angle_deg(mesh, c), hi = cell_max_angle_deg(mesh, c), sj = cell_scaled_jacobian(mesh, c);
+  const std::size_t n = mesh.cell_size(c);
+  (n == 3 ? r.triangles : n == 4 ? r.quads : r.polygons) += 1;
+  r.area += cell_signed_area(mesh, c);
+  r.min_angle = std::min(r.min_angle, lo);
+  r.max_angle = std::max(r.max_angle, hi);
+  r.min_jacobian = std::min(r.min_jacobian, sj);
+  if (n == 4) r.min_quad_jacobian = std::min(r.min_quad_jacobian, sj);
+  r.min_angle_histogram[std::clamp(static_cast<int>(lo / 10.0), 0, 8)] += 1;
+  r.jacobian_histogram[std::clamp(static_cast<int>(sj * 10.0), 0, 9)] += 1;
+}
+
+}  // namespace
+
+QualityReport quality_report(const Mesh& mesh) {
   QualityReport r;
-  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
-    if (label && mesh.cell_label(c) != *label) continue;
-    r.area += cell_signed_area(mesh, c);
-    const double lo = cell_min_angle_deg(mesh, c), hi = cell_max_angle_deg(mesh, c), sj = cell_scaled_jacobian(mesh, c);
-    const std::size_t n = mesh.cell_size(c);
-    (n == 3 ? r.triangles : n == 4 ? r.quads : r.polygons) += 1;
-    r.min_angle = std::min(r.min_angle, lo);
-    r.max_angle = std::max(r.max_angle, hi);
-    r.min_jacobian = std::min(r.min_jacobian, sj);
-    if (n == 4) r.min_quad_jacobian = std::min(r.min_quad_jacobian, sj);
-    r.min_angle_histogram[std::clamp(static_cast<int>(lo / 10.0), 0, 8)] += 1;
-    r.jacobian_histogram[std::clamp(static_cast<int>(sj * 10.0), 0, 9)] += 1;
-  }
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) add_cell(mesh, c, r);
   return r;
+}
+
+std::vector<LabelQuality> quality_by_label(const Mesh& mesh) {
+  std::vector<LabelQuality> out;
+  const std::vector<std::int32_t> labels = mesh.distinct_labels();
+  for (const std::int32_t label : labels) out.push_back(LabelQuality{label, QualityReport{}});
+  // Each region's place in `out`, found once.
+  std::vector<std::size_t> slot(mesh.num_regions());
+  for (std::size_t r = 0; r < slot.size(); ++r)
+    slot[r] = static_cast<std::size_t>(std::lower_bound(labels.begin(), labels.end(), mesh.region_label[r]) - labels.begin());
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) add_cell(mesh, c, out[slot[mesh.cell_region[c]]].quality);
+  return out;
 }
 
 std::string format_quality_report(const QualityReport& r) {
@@ -122,13 +137,9 @@ std::string format_quality_report(const QualityReport& r) {
 }
 
 std::string format_region_report(const Mesh& mesh) {
-  std::vector<std::int32_t> labels = mesh.region_label;
-  std::sort(labels.begin(), labels.end());
-  labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
   std::string s = "regions   label      cells      quads  triangles           area  min angle  min sJ\n";
   char line[160];
-  for (const std::int32_t label : labels) {
-    const QualityReport r = quality_report(mesh, &label);
+  for (const auto& [label, r] : quality_by_label(mesh)) {
     std::snprintf(line, sizeof line, "  %12d %10zu %10zu %10zu %14.6g %10.2f %7.3f\n", label, r.quads + r.triangles + r.polygons,
                   r.quads, r.triangles, r.area, r.min_angle, r.min_jacobian);
     s += line;

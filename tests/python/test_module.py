@@ -109,17 +109,17 @@ def test_regions_carry_their_labels_and_areas(tmp_path):
 def test_region_seeds_for_loops_given_as_arrays():
     outer = np.array([(0, 0), (3, 0), (3, 3), (0, 3)], float)
     inner = np.array([(1, 1), (2.2, 1), (2.2, 2.1), (1, 2.1)], float)
-    m = mixquad.mesh([outer, inner], regions=[(0.5, 0.5, 4), (1.5, 1.5, 7, 0.01)], surface=3)
+    m = mixquad.mesh([outer, inner], region_seeds=[(0.5, 0.5, 4), (1.5, 1.5, 7, 0.01)], surface=3)
     labels, areas = m.cell_data["region"], cell_areas(m)
     assert areas[labels == 7].sum() == pytest.approx(1.2 * 1.1, rel=1e-12)
     assert areas[labels == 4].sum() == pytest.approx(9 - 1.2 * 1.1, rel=1e-12)
     assert areas[labels == 7].max() <= 0.01  # the seed's size bound
     with pytest.raises(ValueError, match="lie in the same region"):
-        mixquad.mesh([outer, inner], regions=[(0.5, 0.5, 4), (2.5, 2.5, 5)])
+        mixquad.mesh([outer, inner], region_seeds=[(0.5, 0.5, 4), (2.5, 2.5, 5)])
     with pytest.raises(ValueError, match="label must be an int"):
-        mixquad.mesh([outer, inner], regions=[(0.5, 0.5, 1.5)])
+        mixquad.mesh([outer, inner], region_seeds=[(0.5, 0.5, 1.5)])
     with pytest.raises(ValueError, match="goes with loops"):
-        mixquad.mesh(DATA / "regions" / "lonso.poly", regions=[(0.5, 0.5, 1)])
+        mixquad.mesh(DATA / "regions" / "lonso.poly", region_seeds=[(0.5, 0.5, 1)])
 
 
 def test_meshio_read_back(tmp_path):

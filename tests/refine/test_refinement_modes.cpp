@@ -78,6 +78,29 @@ bool segment_meets(const std::array<Point2, 2>& s, const Box& b) {
   return false;
 }
 
+
+// -s refines every leaf the boundary meets, touching included: a hole whose sides lie on
+// lattice lines (the quadtree's own lines at level 3) has level-5 leaves along both sides of
+// each of them, not only where its sides cross a coarser leaf.
+TEST(SurfaceRefinement, LeavesTheBoundaryOnlyTouchesGetTheLevel) {
+  Options options;
+  options.surface_level = 5;
+  const Domain domain = Domain::from_polylines(test::make_input({test::square(0, 0, 4), test::square(1, 1, 2, true)}), options);
+  const MeshResult r = generate_mesh(domain, options);
+  const Box hole{1, 1, 3, 3};
+  std::size_t touching = 0;
+  for (const LeafBox& leaf : leaf_boxes(r.quadtree)) {
+    const Box& b = leaf.box;
+    // A leaf outside the hole with a side or corner on the hole's outline.
+    const bool on_side = (b.xmax == hole.xmin || b.xmin == hole.xmax) && b.ymin <= hole.ymax && b.ymax >= hole.ymin;
+    const bool on_top = (b.ymax == hole.ymin || b.ymin == hole.ymax) && b.xmin <= hole.xmax && b.xmax >= hole.xmin;
+    if (!on_side && !on_top) continue;
+    ++touching;
+    EXPECT_GE(leaf.level, 5) << "leaf at " << b.xmin << ", " << b.ymin;
+  }
+  EXPECT_GE(touching, 4u * 16);  // each side of the hole is 16 level-5 leaves long
+}
+
 TEST(RefinementModes, BlockLeavesReachTheBlockLevelAndFarLeavesDoNot) {
   Options options;
   options.all_level = 1;

@@ -48,13 +48,18 @@ void boundary_loops(const Mesh& m, const std::vector<std::array<std::uint32_t, 2
 }
 
 // Whether a boundary segment passes within `tolerance` of p (a query of the segments near a
-// box that small, cheaper than a nearest-segment search).
-bool near_polyline(const Geometry& g, const Point2& p, double tolerance, std::vector<std::uint32_t>& near) {
+// box that small, cheaper than a nearest-segment search); with a region, a segment of a loop
+// that region lies beside.
+bool near_polyline(const Geometry& g, const Point2& p, double tolerance, std::vector<std::uint32_t>& near,
+                   std::int32_t region = kNoRegion) {
   near.clear();
   g.segments_near_box(Box{p.x - tolerance, p.y - tolerance, p.x + tolerance, p.y + tolerance}, near);
   const Boundary& b = g.boundary();
-  for (const std::uint32_t s : near)
+  for (const std::uint32_t s : near) {
+    const std::uint32_t l = b.loop[s];
+    if (region != kNoRegion && b.left_region[l] != region && b.right_region[l] != region) continue;
     if (distance_to_segment(p, b.points[s], b.points[b.next[s]]) <= tolerance) return true;
+  }
   return false;
 }
 
@@ -148,21 +153,30 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
 
   // Nodes on the boundary or on an interface: on the edges around the regions.
   const bool several = b.regions.size() > 1;
-  RegionSplitMesh split;
+  const double diag = std::hypot(b.xmax - b.xmin, b.ymax - b.ymin);
+  const double tolerance = std::max(1e-10 * diag, 16 * std::numeric_limits<double>::epsilon() * b.largest_coordinate());
+  std::vector<std::uint32_t> near;
   std::vector<char> misfit(b.regions.size(), 0);
   std::vector<char> on_boundary(mesh.num_nodes(), 0);
   for (const auto& [a, c] : edges) on_boundary[a] = on_boundary[c] = 1;
   if (several) {
-    split = split_by_region(mesh);
+    const RegionSplitMesh split = split_by_region(mesh);
     const std::vector<std::array<std::uint32_t, 2>> outlines = mesh_edges(split.mesh).boundary;
     misfit = misfit_outlines(split, outlines, b);
-    for (const auto& [a, c] : outlines) on_boundary[split.node[a]] = on_boundary[split.node[c]] = 1;
+    std::vector<char> on_outline(split.node.size(), 0);  // per node copy
+    for (const auto& [a, c] : outlines) on_outline[a] = on_outline[c] = 1;
+    // Each copy on a region's outline lies on a loop beside that region: an outline that ran
+    // along another region's loop would put the region's cells where they do not belong.
+    for (std::uint32_t k = 0; k < split.node.size(); ++k) {
+      if (!on_outline[k]) continue;
+      const std::uint32_t n = split.node[k];
+      on_boundary[n] = 1;
+      const Point2 p{mesh.xy[2 * n], mesh.xy[2 * n + 1]};
+      if (!near_polyline(g, p, tolerance, near, static_cast<std::int32_t>(split.region[k]))) misfit[split.region[k]] = 1;
+    }
   }
 
   // Those nodes within a few rounding errors of the polyline (they are constructed on it).
-  const double diag = std::hypot(b.xmax - b.xmin, b.ymax - b.ymin);
-  const double tolerance = std::max(1e-10 * diag, 16 * std::numeric_limits<double>::epsilon() * b.largest_coordinate());
-  std::vector<std::uint32_t> near;
   for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n)
     if (on_boundary[n] && !near_polyline(g, Point2{mesh.xy[2 * n], mesh.xy[2 * n + 1]}, tolerance, near))
       ++r.nodes_off_boundary;

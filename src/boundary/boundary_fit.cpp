@@ -4,11 +4,11 @@
 #include <array>
 #include <cmath>
 #include <memory>
-#include <numeric>
 
 #include "boundary/band_graph.hpp"
 #include "boundary/chords.hpp"
 #include "boundary/core_cells.hpp"
+#include "core/disjoint_sets.hpp"
 #include "core/measures.hpp"
 #include "geometry/constrained_triangulation.hpp"
 #include "mesh/mesh_edges.hpp"
@@ -85,18 +85,13 @@ std::vector<std::int32_t> core_cell_regions(const Mesh& m, const std::vector<cha
       if (core[c]) region[c] = 0;
     return region;
   }
-  std::vector<std::uint32_t> component(m.num_cells());
-  std::iota(component.begin(), component.end(), 0u);
-  auto find = [&](std::uint32_t x) {
-    while (component[x] != x) x = component[x] = component[component[x]];
-    return x;
-  };
+  DisjointSets components(m.num_cells());
   for (const SharedEdge& e : shared_edges(m, &core))
     if (nodes[e.nodes[0]].status != NodeStatus::OnBoundary || nodes[e.nodes[1]].status != NodeStatus::OnBoundary)
-      component[find(e.cells[0])] = find(e.cells[1]);
+      components.unite(e.cells[0], e.cells[1]);
   for (std::uint32_t c = 0; c < m.num_cells(); ++c) {
     if (!core[c]) continue;
-    const std::uint32_t root = find(c);
+    const std::uint32_t root = components.find(c);
     if (region[root] == kNoRegion) region[root] = g.region_at(cell_centroid(m, c));
     region[c] = region[root];
   }

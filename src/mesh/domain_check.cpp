@@ -3,9 +3,9 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <utility>
 
+#include "core/disjoint_sets.hpp"
 #include "core/measures.hpp"
 #include "geometry/geometry.hpp"
 #include "mesh/mesh_edges.hpp"
@@ -24,19 +24,15 @@ constexpr double kMaxAreaTolerance = 1e-3;
 // for it.
 template <class Visit>
 void visit_edge_loops(std::size_t num_nodes, const std::vector<std::array<std::uint32_t, 2>>& edges, Visit visit) {
-  std::vector<std::uint32_t> degree(num_nodes, 0), parent(num_nodes);
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  std::vector<std::uint32_t> degree(num_nodes, 0);
+  DisjointSets sets(num_nodes);
   for (const auto& [a, c] : edges) {
     ++degree[a];
     ++degree[c];
-    parent[find(a)] = find(c);
+    sets.unite(a, c);
   }
   for (std::uint32_t n = 0; n < num_nodes; ++n)
-    if (degree[n] != 0) visit(n, degree[n], find(n) == n);
+    if (degree[n] != 0) visit(n, degree[n], sets.find(n) == n);
 }
 
 // Loops formed by the boundary edges, and the nodes that do not have exactly two of them.
@@ -212,14 +208,17 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
   double area = 0;
   for (const double a : region_area) area += a;
   r.area_error = std::abs(area - b.area) / b.area;
+  // Each loop's perimeter counts for the domain and for the regions beside it.
   double perimeter = 0;
-  for (std::size_t l = 0; l < b.num_loops(); ++l) perimeter += loop_perimeter(b, l);
+  std::vector<double> region_perimeter(b.regions.size(), 0.0);
+  for (std::size_t l = 0; l < b.num_loops(); ++l) {
+    const double loop = loop_perimeter(b, l);
+    perimeter += loop;
+    for (const std::int32_t side : {b.left_region[l], b.right_region[l]})
+      if (side != kNoRegion) region_perimeter[side] += loop;
+  }
   r.area_tolerance = area_tolerance(perimeter, b.area, tolerance);
   if (several) {
-    std::vector<double> region_perimeter(b.regions.size(), 0.0);
-    for (std::size_t l = 0; l < b.num_loops(); ++l)
-      for (const std::int32_t side : {b.left_region[l], b.right_region[l]})
-        if (side != kNoRegion) region_perimeter[side] += loop_perimeter(b, l);
     for (std::size_t k = 0; k < b.regions.size(); ++k) {
       const double a = b.regions[k].area;
       if (std::abs(region_area[k] - a) / a > area_tolerance(region_perimeter[k], a, tolerance)) misfit[k] = 1;

@@ -34,12 +34,14 @@ struct InputSegment {
   int line = 0;         // line in the source file (1-based), 0 if unknown
 };
 
-// One closed loop: vertex indices in walking order, first vertex not repeated at the end.
-// The walking direction is the one found in the file (the first segment's direction); the
-// geometry layer orients loops.
+// A closed loop (vertex indices in walking order, first vertex not repeated at the end), or an
+// open chain between two junctions, vertices where three or more segments meet (both ends
+// listed; they may be the same junction). The walking direction is the one found in the file
+// (the first segment's direction); the geometry layer orients loops and chains.
 struct InputLoop {
   std::vector<std::uint32_t> vertices;
   int line = 0;  // line of the first segment of the loop
+  bool closed = true;
 };
 
 // Formats without vertex numbers (GeoJSON, WKT) name vertices by their ring: the vertices
@@ -77,7 +79,7 @@ struct InputPolylines {
   std::vector<int> hole_line;
   std::vector<RegionSeed> region_seeds;  // may be empty: every face gets label 0
   std::vector<LoopLabel> loop_labels;    // may be empty
-  std::vector<InputLoop> loops;   // filled by assemble_loops()
+  std::vector<InputLoop> loops;   // loops and chains, filled by assemble_loops()
 
   // "vertex N" as the file numbers it, or "feature 3, ring 1, point 5" for named rings.
   std::string vertex_name(std::uint32_t i) const;

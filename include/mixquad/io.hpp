@@ -32,7 +32,8 @@ InputPolylines read_input(const std::string& path);
 
 // Topological checks and loop assembly (no geometry beyond exact coordinate equality):
 // indices in range, no zero-length or duplicate segment, no two vertices with equal
-// coordinates, every used vertex in exactly two segments. Fills `loops`.
+// coordinates, every used vertex in two segments or a junction of more. Fills `loops` with the
+// chains between junctions and the loops without one.
 void assemble_loops(InputPolylines& input);
 
 }  // namespace mixquad

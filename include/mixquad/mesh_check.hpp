@@ -43,6 +43,9 @@ struct MeshCheckReport {
   // off by more than its tolerance, or the edges around the region's cells not closed into one
   // loop per input loop around it.
   std::size_t misfit_regions = 0;
+  // Constraints (chains with one region on both sides) that mesh edges do not cover from end
+  // to end.
+  std::size_t unfollowed_constraints = 0;
   // The area error the boundary-node tolerance allows: 1e-6, or more where boundary nodes
   // may lie that far off the polyline because doubles are that coarse (a shape a few
   // thousand ulps wide far from the origin): perimeter x node tolerance / area, at most 1e-3.
@@ -51,7 +54,8 @@ struct MeshCheckReport {
   bool valid() const {
     return inverted == 0 && degenerate == 0 && bad_edges == 0 && hanging_nodes == 0 && duplicate_nodes == 0 && unused_nodes == 0 &&
            open_boundary_nodes == 0 && boundary_loops == input_loops && nodes_off_boundary == 0 &&
-           missing_features == 0 && cells_outside == 0 && area_error <= area_tolerance && misfit_regions == 0;
+           missing_features == 0 && cells_outside == 0 && area_error <= area_tolerance && misfit_regions == 0 &&
+           unfollowed_constraints == 0;
   }
   // One line listing the failed properties (empty when valid).
   std::string problems() const;

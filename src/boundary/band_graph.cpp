@@ -32,13 +32,13 @@ struct ChainPoint {
   bool operator<(const ChainPoint& o) const { return std::tie(chord, t) < std::tie(o.chord, o.t); }
 };
 
-// The input vertex core node n stands on, or kNone.
+// The input vertex core node n stands on (a junction's first copy), or kNone.
 std::uint32_t vertex_at_node(const Boundary& b, const Mesh& m, const NodeInfo& info, std::uint32_t n) {
   if (info.status != NodeStatus::OnBoundary) return kNone;
   const Point2 p = node_point(m, n);
   const std::uint32_t s = info.nearest.segment;
   for (std::uint32_t v : {s, b.next[s]})
-    if (b.points[v].x == p.x && b.points[v].y == p.y) return v;
+    if (b.points[v].x == p.x && b.points[v].y == p.y) return b.first_copy[v];
   return kNone;
 }
 
@@ -94,7 +94,7 @@ void add_vertex_feet(const BandContext& ctx, BandGraph& graph, std::vector<Chain
   const Boundary& b = ctx.g.boundary();
   const Chords& chords = ctx.chords;
   for (std::uint32_t v = 0; v < b.points.size(); ++v) {
-    if (!chords.kept[v]) continue;
+    if (!chords.kept[v] || b.first_copy[v] != v) continue;  // a junction once
     const Point2& p = b.points[v];
     const double reach = local_cell_size(ctx.tree, p) / 8;
     const std::vector<std::uint32_t> candidates = ctx.walls.segments_near(p, reach);
@@ -130,7 +130,7 @@ struct ChainEntry {
 // are not too close to any of those or to each other.
 std::vector<ChainEntry> chain_of(const BandContext& ctx, std::uint32_t c, const ChainPoint* first, const ChainPoint* last) {
   const Boundary& b = ctx.g.boundary();
-  std::vector<ChainEntry> chain{{c, 0.0, b.points[c]}};
+  std::vector<ChainEntry> chain{{b.first_copy[c], 0.0, b.points[c]}};
   const Point2& end = b.points[ctx.chords.chord_end[c]];
   // The points lie on a line in t order: the nearest kept point before a projection is the
   // chain's last, the nearest core point after it the next core point (or the chord's end).
@@ -148,7 +148,7 @@ std::vector<ChainEntry> chain_of(const BandContext& ctx, std::uint32_t c, const 
     const bool crowded = distance(cp->p, chain.back().p) < cp->snap || distance(cp->p, next_fixed[cp - first]) < cp->snap;
     if (!crowded && ctx.walls.clear_of_other_walls(cp->p, c)) chain.push_back({kNone, cp->t, cp->p});
   }
-  chain.push_back({ctx.chords.chord_end[c], 1.0, end});
+  chain.push_back({b.first_copy[ctx.chords.chord_end[c]], 1.0, end});
   return chain;
 }
 
@@ -175,14 +175,15 @@ void add_boundary_chains(const BandContext& ctx, const std::vector<std::array<st
   };
   std::sort(points.begin(), points.end());
   std::size_t k = 0;
-  for (std::uint32_t c = 0; c < ctx.g.boundary().points.size(); ++c) {
-    if (!ctx.chords.kept[c]) continue;
+  const Boundary& b = ctx.g.boundary();
+  for (std::uint32_t c = 0; c < b.points.size(); ++c) {
+    if (!ctx.chords.kept[c] || !b.starts_segment(c)) continue;
     while (k < points.size() && points[k].chord < c) ++k;
     std::size_t end = k;
     while (end < points.size() && points[end].chord == c) ++end;
     const std::vector<ChainEntry> chain = chain_of(ctx, c, points.data() + k, points.data() + end);
     k = end;
-    std::uint32_t last = c;
+    std::uint32_t last = b.first_copy[c];
     for (std::size_t i = 1; i < chain.size(); ++i) {
       const ChainEntry &p = chain[i - 1], &q = chain[i];
       if (!(p.id != kNone && q.id != kNone && joined_by_core_edge(p.id, q.id))) {
@@ -242,7 +243,8 @@ BandGraph build_band_graph(const Mesh& m, const Quadtree& tree, const Geometry& 
         point_of_node[n] = add_core_node(ctx, nodes, graph, n);
         core_boundary_nodes.push_back(n);
       }
-  for (std::uint32_t v = 0; v < b.points.size(); ++v) graph.points[v].used = chords.kept[v] != 0;
+  // A junction is one graph point, its first copy.
+  for (std::uint32_t v = 0; v < b.points.size(); ++v) graph.points[v].used = chords.kept[v] && b.first_copy[v] == v;
 
   const std::vector<double> node_size = core_node_sizes(m, tree, core);
   std::vector<ChainPoint> chain_points;
@@ -266,12 +268,22 @@ BandGraph build_band_graph(const Mesh& m, const Quadtree& tree, const Geometry& 
   }
   std::sort(core_pairs.begin(), core_pairs.end());
   add_boundary_chains(ctx, core_pairs, graph, std::move(chain_points));
+  for (std::uint32_t c = 0; c < b.points.size(); ++c) {
+    if (!chords.kept[c] || !b.starts_segment(c)) continue;
+    const std::uint32_t e = chords.chord_end[c];
+    if (b.first_copy[c] != c || b.first_copy[e] != e) graph.junction_chords.push_back({{b.first_copy[c], b.first_copy[e]}, c});
+  }
+  std::sort(graph.junction_chords.begin(), graph.junction_chords.end());
   return graph;
 }
 
 std::uint32_t chord_of(const BandGraph& graph, const Chords& chords, const std::array<std::uint32_t, 2>& ends) {
   for (const std::uint32_t id : ends)
     if (id < graph.motion.size() && graph.motion[id].kind == NodeMotion::Kind::Sliding) return graph.motion[id].a;
+  for (const auto& key : {ends, std::array<std::uint32_t, 2>{ends[1], ends[0]}}) {
+    const auto at = std::lower_bound(graph.junction_chords.begin(), graph.junction_chords.end(), std::make_pair(key, 0u));
+    if (at != graph.junction_chords.end() && at->first == key) return at->second;
+  }
   const std::size_t nb = chords.kept.size();
   if (ends[0] < nb && ends[1] < nb) {
     if (chords.kept[ends[0]] && chords.chord_end[ends[0]] == ends[1]) return ends[0];

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "boundary/chords.hpp"
@@ -31,6 +32,9 @@ struct BandGraph {
   // The constraints along the input boundary: they tell which region a triangle beside them
   // lies in without constructing anything.
   std::vector<BoundaryPiece> boundary_pieces;
+  // The chords with a junction copy at an end, by their ends as graph points (each junction is
+  // its first copy there), sorted: chord_of finds them.
+  std::vector<std::pair<std::array<std::uint32_t, 2>, std::uint32_t>> junction_chords;
   std::size_t projected = 0;
 };
 

@@ -105,25 +105,28 @@ std::uint32_t region_index(std::int32_t region) { return region == kNoRegion ? 0
 // How a point the triangulation added may move: refinement's interior points freely; a
 // midpoint of a boundary piece along that piece's chord; a point where constraints overlap
 // not at all.
-NodeMotion added_point_motion(const BandGraph& band, const TriangulationResult::Added& added) {
+NodeMotion added_point_motion(const BandGraph& band, const Chords& chords, const TriangulationResult::Added& added) {
   if (added.pinned) return NodeMotion{NodeMotion::Kind::Fixed, 0, 0};
   if (added.interior) return NodeMotion{NodeMotion::Kind::Free, 0, 0};
   const auto [a, b] = added.on;
   if (a == kNone) return NodeMotion{NodeMotion::Kind::Fixed, 0, 0};
-  // Ends that are not input vertices know their chord.
+  // Ends that are not input vertices know their chord; two kept vertices are a chord's ends.
   for (std::uint32_t end : {a, b})
     if (band.motion[end].kind == NodeMotion::Kind::Sliding) return band.motion[end];
-  return NodeMotion{NodeMotion::Kind::Sliding, a, b};
+  const std::uint32_t c = chord_of(band, chords, {a, b});
+  if (c == kNone) return NodeMotion{NodeMotion::Kind::Fixed, 0, 0};
+  return NodeMotion{NodeMotion::Kind::Sliding, c, chords.chord_end[c]};
 }
 
 // The output node of triangulation point p: a core node keeps its node; a new point gets one,
 // with the motion its origin allows.
 template <class MapNode>
-std::uint32_t band_point_node(const BandGraph& band, const TriangulationResult& tri, std::uint32_t p, Mesh& out,
-                              std::vector<NodeMotion>& motion, MapNode& map_node) {
+std::uint32_t band_point_node(const BandGraph& band, const Chords& chords, const TriangulationResult& tri, std::uint32_t p,
+                              Mesh& out, std::vector<NodeMotion>& motion, MapNode& map_node) {
   if (p < band.mesh_node.size() && band.mesh_node[p] != kNone) return map_node(band.mesh_node[p], band.motion[p]);
   const std::uint32_t id = out.add_node(tri.points[p].x, tri.points[p].y);
-  motion.push_back(p < band.motion.size() ? band.motion[p] : added_point_motion(band, tri.added[p - band.motion.size()]));
+  motion.push_back(p < band.motion.size() ? band.motion[p]
+                                          : added_point_motion(band, chords, tri.added[p - band.motion.size()]));
   return id;
 }
 // A band cell's level is that of the finest leaf around its first corner.
@@ -204,7 +207,7 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
     std::uint32_t ids[3];
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t p = tri.triangles[t][k];
-      if (point_id[p] == kNone) point_id[p] = band_point_node(band, tri, p, out, fitted.motion, map_node);
+      if (point_id[p] == kNone) point_id[p] = band_point_node(band, chords, tri, p, out, fitted.motion, map_node);
       ids[k] = point_id[p];
     }
     out.add_cell(ids, ids + 3, band_cell_level(tree, tri, t), kNoLeaf, region_index(region));

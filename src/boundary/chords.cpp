@@ -64,16 +64,19 @@ Chords make_chords(const Boundary& b, std::vector<char> kept) {
   chords.chord.assign(b.points.size(), 0);
   chords.chord_end.assign(b.points.size(), 0);
   std::vector<char>& keep = chords.kept;
-  for (std::size_t l = 0; l < b.num_loops(); ++l) {
+  for (std::uint32_t l = 0; l < b.num_loops(); ++l) {
     const std::uint32_t first = b.loop_offset[l], last = b.loop_offset[l + 1];
+    // A chain's ends are features, so kept: its chords run from one to the other, with no
+    // chord from its last point.
+    const bool closed = b.is_closed(l);
     std::vector<std::uint32_t> anchors;
     for (std::uint32_t v = first; v < last; ++v)
       if (keep[v]) anchors.push_back(v);
     if (anchors.size() < 2) anchors = {first, farthest_from(b, first, first, last)};
     for (std::uint32_t v : anchors) keep[v] = 1;
-    for (std::size_t i = 0; i < anchors.size(); ++i)
+    for (std::size_t i = 0; i + (closed ? 0 : 1) < anchors.size(); ++i)
       keep_far_vertices(b, chords, anchors[i], anchors[(i + 1) % anchors.size()], first, last);
-    std::uint32_t anchor = last - 1;
+    std::uint32_t anchor = closed ? last - 1 : first;
     while (!keep[anchor]) --anchor;
     for (std::uint32_t v = first; v < last; ++v) {
       if (keep[v]) {
@@ -81,6 +84,10 @@ Chords make_chords(const Boundary& b, std::vector<char> kept) {
         anchor = v;
       }
       chords.chord[v] = anchor;
+    }
+    if (!closed) {
+      chords.chord_end[anchor] = kNone;
+      continue;
     }
     chords.chord_end[anchor] = first;
     while (!keep[chords.chord_end[anchor]]) chords.chord_end[anchor] = b.next[chords.chord_end[anchor]];

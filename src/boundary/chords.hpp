@@ -16,7 +16,7 @@ namespace mixquad {
 struct Chords {
   std::vector<char> kept;               // per boundary vertex: a corner of the chords
   std::vector<std::uint32_t> chord;     // per boundary vertex: the chord (first vertex) it lies on
-  std::vector<std::uint32_t> chord_end; // per kept vertex: its chord's other end
+  std::vector<std::uint32_t> chord_end; // per kept vertex: its chord's other end (none from a chain's last point)
   double tolerance = 0;                 // how far a dropped vertex may lie from its chord
 };
 

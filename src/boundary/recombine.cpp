@@ -29,7 +29,7 @@ struct Candidate {
 };
 
 std::vector<Candidate> candidates(const std::vector<double>& xy, const std::vector<std::array<std::uint32_t, 3>>& tris,
-                                  const std::vector<std::uint32_t>& part, double min_jacobian) {
+                                  const std::vector<std::uint32_t>& part, double min_jacobian, const KeptEdge& kept) {
   std::vector<HalfEdge> edges;
   edges.reserve(3 * tris.size());
   for (std::uint32_t t = 0; t < tris.size(); ++t)
@@ -44,6 +44,7 @@ std::vector<Candidate> candidates(const std::vector<double>& xy, const std::vect
     const HalfEdge& f = edges[i + 1];
     if (e.lo != f.lo || e.hi != f.hi) continue;
     if (!part.empty() && part[e.triangle] != part[f.triangle]) continue;
+    if (kept && kept(e.lo, e.hi)) continue;
     // Triangle e is (a, b, c) with the shared edge a-b; triangle f holds b-a and its apex d.
     const auto& te = tris[e.triangle];
     const std::uint32_t a = te[e.corner], b = te[(e.corner + 1) % 3], c = te[(e.corner + 2) % 3];
@@ -65,10 +66,11 @@ std::vector<Candidate> candidates(const std::vector<double>& xy, const std::vect
 }  // namespace
 
 void recombine_triangles(const std::vector<double>& xy, const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                         const std::vector<std::uint32_t>& part, double min_jacobian, PolygonList& out) {
+                         const std::vector<std::uint32_t>& part, double min_jacobian, PolygonList& out,
+                         const KeptEdge& kept) {
   auto part_of = [&](std::uint32_t t) { return part.empty() ? 0u : part[t]; };
   std::vector<char> used(triangles.size(), 0);
-  for (const Candidate& c : candidates(xy, triangles, part, min_jacobian)) {
+  for (const Candidate& c : candidates(xy, triangles, part, min_jacobian, kept)) {
     if (used[c.t1] || used[c.t2]) continue;
     used[c.t1] = used[c.t2] = 1;
     out.node.insert(out.node.end(), c.quad.begin(), c.quad.end());
@@ -83,7 +85,7 @@ void recombine_triangles(const std::vector<double>& xy, const std::vector<std::a
   }
 }
 
-std::size_t recombine_band(Mesh& mesh, double min_quad_jacobian) {
+std::size_t recombine_band(Mesh& mesh, double min_quad_jacobian, const KeptEdge& kept) {
   Mesh out;
   out.xy = mesh.xy;
   out.region_label = mesh.region_label;
@@ -101,7 +103,7 @@ std::size_t recombine_band(Mesh& mesh, double min_quad_jacobian) {
     }
   }
   PolygonList cells;
-  recombine_triangles(mesh.xy, band, band_region, min_quad_jacobian, cells);
+  recombine_triangles(mesh.xy, band, band_region, min_quad_jacobian, cells, kept);
   const std::uint8_t level = band_level.empty() ? 0 : *std::max_element(band_level.begin(), band_level.end());
   for (std::size_t c = 0; c < cells.size(); ++c)
     out.add_cell(cells.node.begin() + cells.offset[c], cells.node.begin() + cells.offset[c + 1], level, kNoLeaf,

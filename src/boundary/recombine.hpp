@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "mixquad/mesh.hpp"
@@ -16,16 +17,21 @@ struct PolygonList {
   std::size_t size() const { return offset.size() - 1; }
 };
 
+// Whether the edge between two nodes must stay (it lies on a constraint); empty: none must.
+using KeptEdge = std::function<bool(std::uint32_t a, std::uint32_t b)>;
+
 // Node i of the triangles is at xy[2i], xy[2i+1]. A pair is merged when the quad's worst
-// corner scaled Jacobian (sine of the corner angle) is at least min_jacobian and both lie in
-// the same part (part[t] per triangle; all in part 0 when part is empty); each triangle joins
-// at most one quad. Appends quads and the remaining triangles to out.
+// corner scaled Jacobian (sine of the corner angle) is at least min_jacobian, both lie in
+// the same part (part[t] per triangle; all in part 0 when part is empty) and their shared edge
+// need not stay; each triangle joins at most one quad. Appends quads and the remaining
+// triangles to out.
 void recombine_triangles(const std::vector<double>& xy, const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                         const std::vector<std::uint32_t>& part, double min_jacobian, PolygonList& out);
+                         const std::vector<std::uint32_t>& part, double min_jacobian, PolygonList& out,
+                         const KeptEdge& kept = {});
 
 // Replaces the band's triangles (cells with kNoLeaf) by quads where pairs recombine well,
-// never across an interface (two triangles of different regions). Returns the number of quads
-// made.
-std::size_t recombine_band(Mesh& mesh, double min_quad_jacobian);
+// never across an interface (two triangles of different regions) nor a kept edge. Returns the
+// number of quads made.
+std::size_t recombine_band(Mesh& mesh, double min_quad_jacobian, const KeptEdge& kept = {});
 
 }  // namespace mixquad

@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "geometry/box_predicates.hpp"
+#include "geometry/chain_faces.hpp"
 #include "geometry/geometry.hpp"
 #include "geometry/segment_tree.hpp"
 
@@ -65,6 +66,14 @@ class CgalGeometry final : public Geometry {
   std::vector<char> included_faces(const InputPolylines& input, const LoopNesting& nesting) const;
   void build_boundary(const InputPolylines& input, const LoopNesting& nesting,
                       const std::vector<char>& included, const FeatureAngles& features);
+  // The same for an input with junctions: faces from the chains' plane graph.
+  void build_chain_boundary(const InputPolylines& input, const FeatureAngles& features);
+  // Features and extent of the oriented boundary b (next and loops set).
+  static void mark_features(Boundary& b, const FeatureAngles& features);
+  // Appends working loop or chain k to b (pts: its points on the kernel), reversed or not.
+  void append_loop(const InputPolylines& input, std::uint32_t k, bool reverse, Boundary& b, std::vector<Point_2>& pts) const;
+  // The oriented boundary (pts: its points on the kernel) becomes the working segment set.
+  void adopt_boundary(Boundary b, std::vector<Point_2> pts);
   void label_regions(const InputPolylines& input);
   // The innermost loop around p (of the working loops), -1 for none.
   int innermost_loop(const Point_2& p, const std::vector<int>& depth) const;
@@ -72,7 +81,10 @@ class CgalGeometry final : public Geometry {
   bool segment_meets_box(std::uint32_t s, const Box& box, bool closed) const;
   void filter_segments(const Box& box, const std::uint32_t* first, const std::uint32_t* last, bool closed,
                        std::vector<std::uint32_t>& out) const;
-  // Per loop, whether p lies inside it (crossing parity of a ray towards +x).
+  // visit(s) for each working segment a ray from p crosses (half-open rule).
+  template <class Visit>
+  void for_each_crossing(const Point_2& p, Visit visit) const;
+  // Per loop, whether p lies inside it (crossing parity).
   std::vector<std::pair<std::uint32_t, int>> loops_around(const Point_2& p) const;
   bool on_boundary(const Point_2& p) const;
   int segment_file_number(const InputPolylines& input, std::uint32_t s) const;
@@ -89,8 +101,7 @@ class CgalGeometry final : public Geometry {
   std::vector<std::uint32_t> loop_offset_;
   std::vector<std::uint32_t> input_vertex_;
   SegmentTree<K> tree_;
-  // Per boundary loop: nesting depth and the region just inside it (kNoRegion for a hole).
-  std::vector<int> loop_depth_;
+  // Per boundary loop: the region just inside it (kNoRegion for a hole or a chain).
   std::vector<std::int32_t> loop_inside_region_;
 };
 
@@ -101,12 +112,16 @@ CgalGeometry<K>::CgalGeometry(const InputPolylines& input, Kernel kind,
                               const FeatureAngles& features)
     : kind_(kind) {
   load_input_loops(input);
-  tree_.build(pts_, next_);
+  tree_.build(pts_, next_, kChainEnd);
   check_intersections(input);
-  const LoopNesting nesting = nest_loops();
-  const std::vector<char> included = included_faces(input, nesting);
-  build_boundary(input, nesting, included, features);
-  tree_.build(pts_, next_);
+  if (std::find(next_.begin(), next_.end(), kChainEnd) != next_.end()) {
+    build_chain_boundary(input, features);
+  } else {
+    const LoopNesting nesting = nest_loops();
+    const std::vector<char> included = included_faces(input, nesting);
+    build_boundary(input, nesting, included, features);
+  }
+  tree_.build(pts_, next_, kChainEnd);
   label_regions(input);
 }
 
@@ -120,7 +135,8 @@ void CgalGeometry<K>::load_input_loops(const InputPolylines& input) {
       const Point2& p = input.points[verts[i]];
       pts_.emplace_back(p.x, p.y);
       input_vertex_.push_back(verts[i]);
-      next_.push_back(i + 1 == verts.size() ? base : base + static_cast<std::uint32_t>(i) + 1);
+      const bool last = i + 1 == verts.size();
+      next_.push_back(last ? (input.loops[k].closed ? base : kChainEnd) : base + static_cast<std::uint32_t>(i) + 1);
       loop_of_.push_back(static_cast<std::uint32_t>(k));
     }
     loop_offset_.push_back(static_cast<std::uint32_t>(pts_.size()));
@@ -158,6 +174,7 @@ template <class K>
 void CgalGeometry<K>::check_intersections(const InputPolylines& input) const {
   std::vector<std::uint32_t> candidates;
   for (std::uint32_t s = 0; s < pts_.size(); ++s) {
+    if (next_[s] == kChainEnd) continue;
     const Point_2& a = pts_[s];
     const Point_2& b = pts_[next_[s]];
     candidates.clear();
@@ -167,11 +184,18 @@ void CgalGeometry<K>::check_intersections(const InputPolylines& input) const {
       const Point_2& c = pts_[t];
       const Point_2& d = pts_[next_[t]];
       bool bad;
-      if (next_[s] == t || next_[t] == s) {
-        // Neighbours share one end; they are wrong only if they fold back onto each other.
-        const Point_2& shared = next_[s] == t ? b : a;
-        const Point_2& p = next_[s] == t ? a : b;
-        const Point_2& q = next_[s] == t ? d : c;
+      // Neighbours, and chains at a junction, share one end (no two segments join the same
+      // vertices); they are wrong only if they fold back onto each other.
+      const std::uint32_t s_ends[2] = {input_vertex_[s], input_vertex_[next_[s]]};
+      const std::uint32_t t_ends[2] = {input_vertex_[t], input_vertex_[next_[t]]};
+      int shared_s = -1, shared_t = -1;
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j)
+          if (s_ends[i] == t_ends[j]) shared_s = i, shared_t = j;
+      if (shared_s >= 0) {
+        const Point_2& shared = shared_s == 0 ? a : b;
+        const Point_2& p = shared_s == 0 ? b : a;
+        const Point_2& q = shared_t == 0 ? d : c;
         bad = CGAL::orientation(p, shared, q) == CGAL::COLLINEAR &&
               !CGAL::collinear_are_ordered_along_line(p, shared, q);
       } else {
@@ -195,7 +219,8 @@ void CgalGeometry<K>::check_intersections(const InputPolylines& input) const {
 }
 
 template <class K>
-std::vector<std::pair<std::uint32_t, int>> CgalGeometry<K>::loops_around(const Point_2& p) const {
+template <class Visit>
+void CgalGeometry<K>::for_each_crossing(const Point_2& p, Visit visit) const {
   // The ray leaves towards the nearest side of the boundary's box: it crosses fewer segments
   // (a horizontal ray through a comb of 200 teeth meets 400, a vertical one two).
   const CGAL::Bbox_3 box = tree_.bbox();
@@ -215,7 +240,6 @@ std::vector<std::pair<std::uint32_t, int>> CgalGeometry<K>::loops_around(const P
       default: return CGAL::compare_x(q, p) == CGAL::LARGER;
     }
   };
-  std::vector<std::pair<std::uint32_t, int>> parity;  // (loop, crossings)
   for (std::uint32_t s : candidates) {
     const Point_2& a = pts_[s];
     const Point_2& b = pts_[next_[s]];
@@ -225,9 +249,14 @@ std::vector<std::pair<std::uint32_t, int>> CgalGeometry<K>::loops_around(const P
     const bool b_above = above(b);
     if (a_above == b_above) continue;
     const CGAL::Orientation o = CGAL::orientation(a, b, p);
-    if ((b_above && o == CGAL::LEFT_TURN) || (a_above && o == CGAL::RIGHT_TURN))
-      parity.emplace_back(loop_of_[s], 1);
+    if ((b_above && o == CGAL::LEFT_TURN) || (a_above && o == CGAL::RIGHT_TURN)) visit(s);
   }
+}
+
+template <class K>
+std::vector<std::pair<std::uint32_t, int>> CgalGeometry<K>::loops_around(const Point_2& p) const {
+  std::vector<std::pair<std::uint32_t, int>> parity;  // (loop, crossings)
+  for_each_crossing(p, [&](std::uint32_t s) { parity.emplace_back(loop_of_[s], 1); });
   std::sort(parity.begin(), parity.end());
   std::vector<std::pair<std::uint32_t, int>> inside;
   for (std::size_t i = 0; i < parity.size();) {
@@ -335,45 +364,15 @@ void CgalGeometry<K>::build_boundary(const InputPolylines& input, const LoopNest
     if (reverse && ccw && nesting.depth[k] == 0)
       warnings_.push_back(input.file + ":" + std::to_string(input.loops[k].line) + ": warning: " + where +
                           " is an outer boundary but runs clockwise; it was re-oriented");
-    const auto loop_id = static_cast<std::uint32_t>(b.num_loops());
-    new_index[k] = static_cast<int>(loop_id);
-    for (std::uint32_t i = 0; i < last - first; ++i) {
-      const std::uint32_t src = reverse ? last - 1 - i : first + i;
-      pts.push_back(pts_[src]);
-      b.input_vertex.push_back(input_vertex_[src]);
-      b.points.push_back(input.points[input_vertex_[src]]);
-      b.loop.push_back(loop_id);
-    }
-    b.loop_offset.push_back(static_cast<std::uint32_t>(b.points.size()));
+    new_index[k] = static_cast<int>(b.num_loops());
+    append_loop(input, k, reverse, b, pts);
     b.left_region.push_back(ccw ? inside : outside);
     b.right_region.push_back(ccw ? outside : kNoRegion);
-    loop_depth_.push_back(nesting.depth[k]);
     loop_inside_region_.push_back(inside);
   }
 
-  // Successors, features, extent and area of the oriented boundary.
-  const std::size_t m = b.points.size();
-  b.next.resize(m);
-  b.is_feature.assign(m, 0);
-  b.xmin = b.xmax = b.points[0].x;
-  b.ymin = b.ymax = b.points[0].y;
-  for (std::size_t l = 0; l < b.num_loops(); ++l) {
-    const std::uint32_t first = b.loop_offset[l], last = b.loop_offset[l + 1];
-    for (std::uint32_t i = first; i < last; ++i) {
-      const std::uint32_t prev = i == first ? last - 1 : i - 1;
-      const std::uint32_t nxt = i + 1 == last ? first : i + 1;
-      b.next[i] = nxt;
-      const Point2 &p = b.points[prev], &v = b.points[i], &q = b.points[nxt];
-      const double ux = v.x - p.x, uy = v.y - p.y, wx = q.x - v.x, wy = q.y - v.y;
-      const double turn = std::atan2(ux * wy - uy * wx, ux * wx + uy * wy) * 180.0 / M_PI;
-      const double angle = 180.0 - turn;  // interior angle on the left (either side of an interface)
-      b.is_feature[i] = angle < features.min_deg || angle > features.max_deg;
-      b.xmin = std::min(b.xmin, v.x);
-      b.xmax = std::max(b.xmax, v.x);
-      b.ymin = std::min(b.ymin, v.y);
-      b.ymax = std::max(b.ymax, v.y);
-    }
-  }
+  // Features, extent and area of the oriented boundary.
+  mark_features(b, features);
 
   // One Polygon_with_holes_2 per region: the loop around it (counter-clockwise) and the loops
   // directly inside it (clockwise, so of negative area). Its area is theirs, on the kernel's
@@ -397,12 +396,147 @@ void CgalGeometry<K>::build_boundary(const InputPolylines& input, const LoopNest
   }
   b.area = CGAL::to_double(total);
 
+  adopt_boundary(std::move(b), std::move(pts));
+}
+
+template <class K>
+void CgalGeometry<K>::append_loop(const InputPolylines& input, std::uint32_t k, bool reverse, Boundary& b,
+                                  std::vector<Point_2>& pts) const {
+  const std::uint32_t first = loop_offset_[k], last = loop_offset_[k + 1];
+  const bool open = next_[last - 1] == kChainEnd;
+  const auto id = static_cast<std::uint32_t>(b.num_loops());
+  const auto base = static_cast<std::uint32_t>(b.points.size());
+  for (std::uint32_t i = 0; i < last - first; ++i) {
+    const std::uint32_t src = reverse ? last - 1 - i : first + i;
+    pts.push_back(pts_[src]);
+    b.input_vertex.push_back(input_vertex_[src]);
+    b.points.push_back(input.points[input_vertex_[src]]);
+    b.loop.push_back(id);
+    b.next.push_back(i + 1 < last - first ? base + i + 1 : open ? kChainEnd : base);
+  }
+  b.loop_offset.push_back(static_cast<std::uint32_t>(b.points.size()));
+}
+
+template <class K>
+void CgalGeometry<K>::adopt_boundary(Boundary b, std::vector<Point_2> pts) {
   pts_ = std::move(pts);
   next_ = b.next;
   loop_of_ = b.loop;
   loop_offset_ = b.loop_offset;
   input_vertex_ = b.input_vertex;
   boundary_ = std::move(b);
+}
+
+template <class K>
+void CgalGeometry<K>::mark_features(Boundary& b, const FeatureAngles& features) {
+  b.is_feature.assign(b.points.size(), 0);
+  b.first_copy.resize(b.points.size());
+  b.xmin = b.xmax = b.points[0].x;
+  b.ymin = b.ymax = b.points[0].y;
+  for (std::uint32_t i = 0; i < b.points.size(); ++i) {
+    const Point2& v = b.points[i];
+    b.xmin = std::min(b.xmin, v.x);
+    b.xmax = std::max(b.xmax, v.x);
+    b.ymin = std::min(b.ymin, v.y);
+    b.ymax = std::max(b.ymax, v.y);
+    b.first_copy[i] = i;
+    const std::uint32_t prev = b.previous(i);
+    // A chain's ends are junctions: always kept.
+    if (prev == kChainEnd || b.next[i] == kChainEnd) {
+      b.is_feature[i] = 1;
+      continue;
+    }
+    const Point2 &p = b.points[prev], &q = b.points[b.next[i]];
+    const double ux = v.x - p.x, uy = v.y - p.y, wx = q.x - v.x, wy = q.y - v.y;
+    const double turn = std::atan2(ux * wy - uy * wx, ux * wx + uy * wy) * 180.0 / M_PI;
+    const double angle = 180.0 - turn;  // interior angle on the left (either side of an interface)
+    b.is_feature[i] = angle < features.min_deg || angle > features.max_deg;
+  }
+  // The copies of a junction point to the first (chain ends are few: sorted by input vertex).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> ends;
+  for (std::uint32_t i = 0; i < b.points.size(); ++i)
+    if (b.previous(i) == kChainEnd || b.next[i] == kChainEnd) ends.emplace_back(b.input_vertex[i], i);
+  std::sort(ends.begin(), ends.end());
+  for (std::size_t k = 1; k < ends.size(); ++k)
+    if (ends[k].first == ends[k - 1].first) b.first_copy[ends[k].second] = b.first_copy[ends[k - 1].second];
+}
+
+// The faces of the chains' graph (ChainFaces) are the regions, chosen as for loops: without
+// hole points, faces alternate between domain and hole with the depth of their component, and
+// a seeded face is domain; with hole points, every face but those holding one. A junction
+// where the domain touches itself is refused. Each chain is oriented with the domain on its
+// left and gets the regions beside it.
+template <class K>
+void CgalGeometry<K>::build_chain_boundary(const InputPolylines& input, const FeatureAngles& features) {
+  const ChainSet<K> chains{pts_, next_, loop_offset_, input_vertex_};
+  auto crossings = [this](const Point_2& p, auto visit) { for_each_crossing(p, visit); };
+  const ChainFaces<K> faces(chains, crossings);
+  std::vector<char> included(faces.num_faces(), input.holes.empty() ? 0 : 1);
+  if (input.holes.empty()) {
+    for (int f = 0; f < faces.num_faces(); ++f) included[f] = faces.depth(f) % 2 == 0;
+    for (const RegionSeed& seed : input.region_seeds) {
+      const Point_2 p(seed.point.x, seed.point.y);
+      if (on_boundary(p)) continue;  // refused by label_regions
+      const int f = faces.face_at(p, crossings);
+      if (f >= 0) included[f] = 1;
+    }
+  }
+  for (std::size_t h = 0; h < input.holes.size(); ++h) {
+    const Point_2 p(input.holes[h].x, input.holes[h].y);
+    if (on_boundary(p))
+      throw InputError(input.file, input.hole_line[h],
+                       "hole point " + std::to_string(h + input.index_base) + " lies on the boundary");
+    const int f = faces.face_at(p, crossings);
+    if (f >= 0) included[f] = 0;
+  }
+  const PinchedJunction pinch = faces.first_pinch(included);
+  if (pinch.vertex != kChainEnd)
+    throw InputError(input.file, pinch.vertex < input.point_line.size() ? input.point_line[pinch.vertex] : 0,
+                     input.vertex_name(pinch.vertex) + " is a junction of " + std::to_string(pinch.degree) +
+                         " segments where the domain touches itself (a face on two sides of it, or regions "
+                         "meeting at a point only)");
+  Boundary b;
+  std::vector<std::int32_t> region_of_face(faces.num_faces(), kNoRegion);
+  for (int f = 0; f < faces.num_faces(); ++f) {
+    if (!included[f]) continue;
+    region_of_face[f] = static_cast<std::int32_t>(b.regions.size());
+    b.regions.push_back(Region{0, 0.0, 0.0});
+  }
+  if (b.regions.empty()) throw InputError(input.file, 0, "the domain is empty (every face is a hole)");
+  auto region = [&](int face) { return face < 0 ? kNoRegion : region_of_face[face]; };
+  std::vector<Point_2> pts;
+  std::vector<typename K::FT> region_area(b.regions.size(), 0);
+  const Point_2 ref = pts_[0];
+  for (std::uint32_t k = 0; k < chains.num_chains(); ++k) {
+    std::int32_t left = region(faces.left_face(k)), right = region(faces.right_face(k));
+    if (left == kNoRegion && right == kNoRegion) {
+      warnings_.push_back(input.file + ":" + std::to_string(input.loops[k].line) + ": warning: the chain from " +
+                          input.vertex_name(input_vertex_[loop_offset_[k]]) +
+                          " has no domain on either side; it is ignored");
+      continue;
+    }
+    const bool reverse = left == kNoRegion;
+    if (reverse) std::swap(left, right);
+    const auto base = static_cast<std::uint32_t>(b.points.size());
+    append_loop(input, k, reverse, b, pts);
+    b.left_region.push_back(left);
+    b.right_region.push_back(right);
+    loop_inside_region_.push_back(kNoRegion);
+    // A region's area is the sum over its sides, each run with the region on its left.
+    typename K::FT area = 0;
+    for (std::uint32_t i = base; i < b.points.size(); ++i)
+      if (b.next[i] != kChainEnd) area += CGAL::area(ref, pts[i], pts[b.next[i]]);
+    region_area[left] += area;
+    if (right != kNoRegion) region_area[right] -= area;
+  }
+  mark_features(b, features);
+  typename K::FT total = 0;
+  for (std::size_t r = 0; r < b.regions.size(); ++r) {
+    b.regions[r].area = CGAL::to_double(region_area[r]);
+    total += region_area[r];
+  }
+  b.area = CGAL::to_double(total);
+  adopt_boundary(std::move(b), std::move(pts));
 }
 
 // Each seed labels the region it lies in. Seeds in no region are ignored (as Triangle does);
@@ -554,10 +688,24 @@ int CgalGeometry<K>::innermost_loop(const Point_2& p, const std::vector<int>& de
   return innermost;
 }
 
+// A ray from p crosses the boundary of p's region an odd number of times, and of every other
+// region an even number: each crossed segment counts for the regions on both its sides.
 template <class K>
 std::int32_t CgalGeometry<K>::region_at(const Point2& p) const {
-  const int innermost = innermost_loop(Point_2(p.x, p.y), loop_depth_);
-  return innermost >= 0 ? loop_inside_region_[innermost] : kNoRegion;
+  std::vector<std::int32_t> sides;
+  for_each_crossing(Point_2(p.x, p.y), [&](std::uint32_t s) {
+    const std::uint32_t l = loop_of_[s];
+    sides.push_back(boundary_.left_region[l]);
+    if (boundary_.right_region[l] != kNoRegion) sides.push_back(boundary_.right_region[l]);
+  });
+  std::sort(sides.begin(), sides.end());
+  for (std::size_t i = 0; i < sides.size();) {
+    std::size_t j = i;
+    while (j < sides.size() && sides[j] == sides[i]) ++j;
+    if ((j - i) % 2 == 1) return sides[i];
+    i = j;
+  }
+  return kNoRegion;
 }
 
 }  // namespace mixquad

@@ -42,7 +42,8 @@ std::uint32_t Geometry::measure_min_separation() {
     near.clear();
     segments_near_box(Box{p.x - reach, p.y - reach, p.x + reach, p.y + reach}, near);
     for (const std::uint32_t s : near) {
-      if (s == v || b.next[s] == v) continue;
+      // Not v's own segments, nor those of the other chains at its junction.
+      if (b.first_copy[s] == b.first_copy[v] || b.first_copy[b.next[s]] == b.first_copy[v]) continue;
       const double d = distance_to_segment(p, b.points[s], b.points[b.next[s]]);
       if (d < reach && d < b.min_separation) {
         b.min_separation = d;
@@ -51,6 +52,29 @@ std::uint32_t Geometry::measure_min_separation() {
     }
   }
   return nearest;
+}
+
+std::uint32_t constraint_along(const Geometry& g, const Point2& p, const Point2& q, double tolerance,
+                               std::vector<std::uint32_t>& near) {
+  const Boundary& b = g.boundary();
+  near.clear();
+  g.segments_near_box(Box{std::min(p.x, q.x) - tolerance, std::min(p.y, q.y) - tolerance, std::max(p.x, q.x) + tolerance,
+                          std::max(p.y, q.y) + tolerance},
+                      near);
+  const Point2 mid{0.5 * (p.x + q.x), 0.5 * (p.y + q.y)};
+  for (const std::uint32_t s : near) {
+    const std::uint32_t chain = b.loop[s];
+    if (!b.is_constraint(chain)) continue;
+    bool on[3] = {false, false, false};
+    for (const std::uint32_t t : near) {
+      if (b.loop[t] != chain) continue;
+      const Point2 &a = b.points[t], &c = b.points[b.next[t]];
+      const Point2* points[3] = {&p, &q, &mid};
+      for (int k = 0; k < 3; ++k) on[k] = on[k] || distance_to_segment(*points[k], a, c) <= tolerance;
+    }
+    if (on[0] && on[1] && on[2]) return chain;
+  }
+  return kChainEnd;
 }
 
 double length_tolerance(const Boundary& b) {

@@ -22,6 +22,8 @@ namespace mixquad {
 
 // No region: outside the domain.
 constexpr std::int32_t kNoRegion = -1;
+// Boundary::next of the last point of an open chain: no segment starts there.
+constexpr std::uint32_t kChainEnd = std::numeric_limits<std::uint32_t>::max();
 
 // One region of the domain: a face of the loops' nesting (the inside of a loop, minus the loops
 // directly inside it) that is not a hole. Regions are numbered in loop order.
@@ -31,14 +33,17 @@ struct Region {
   double area = 0.0;
 };
 
-// The validated, oriented domain boundary. Every loop has the domain on its left; an
-// interface (a loop with the domain on both sides, between two regions) runs counter-clockwise,
-// its inner region on the left.
+// The validated, oriented domain boundary: closed loops, and open chains between junctions
+// (vertices where three or more chains meet, the T- and X-junctions of interfaces). Every loop
+// and chain has the domain on its left; an interface (the domain on both sides, between two
+// regions) that is a loop runs counter-clockwise, its inner region on the left. A junction
+// appears once in every chain it ends: its copies share their input vertex and `first_copy`.
 struct Boundary {
   std::vector<Point2> points;               // loop vertices, loop after loop
   std::vector<std::uint32_t> loop_offset{0};  // loop k: points[loop_offset[k] .. loop_offset[k+1])
-  std::vector<std::uint32_t> next;          // per point: its successor in the loop
-  std::vector<std::uint32_t> loop;          // per point: its loop
+  std::vector<std::uint32_t> next;          // per point: its successor in the loop, kChainEnd at a chain's end
+  std::vector<std::uint32_t> loop;          // per point: its loop or chain
+  std::vector<std::uint32_t> first_copy;    // per point: the first point at its junction, itself off junctions
   std::vector<std::uint8_t> is_feature;     // per point: sharp vertex
   std::vector<std::uint32_t> input_vertex;  // per point: index in the input file
   double xmin = 0, ymin = 0, xmax = 0, ymax = 0;
@@ -51,14 +56,29 @@ struct Boundary {
   double min_separation = std::numeric_limits<double>::infinity();
 
   std::size_t num_loops() const { return loop_offset.size() - 1; }
+  bool is_closed(std::uint32_t loop) const { return next[loop_offset[loop + 1] - 1] != kChainEnd; }
+  bool has_junctions() const { return std::find(next.begin(), next.end(), kChainEnd) != next.end(); }
   bool is_interface(std::uint32_t loop) const { return right_region[loop] != kNoRegion; }
+  // A chain with one region on both sides: an internal constraint.
+  bool is_constraint(std::uint32_t loop) const { return left_region[loop] == right_region[loop]; }
+  bool has_constraints() const {
+    for (std::uint32_t l = 0; l < num_loops(); ++l)
+      if (is_constraint(l)) return true;
+    return false;
+  }
   // The loops the domain lies on one side of: those the mesh's boundary edges must follow.
   std::size_t num_outer_loops() const {
     return static_cast<std::size_t>(std::count(right_region.begin(), right_region.end(), kNoRegion));
   }
-  // Segment s runs from points[s] to its loop successor; segments and points share indices.
-  std::size_t num_segments() const { return points.size(); }
-  std::uint32_t segment_end(std::uint32_t s) const { return next[s]; }
+  // Segment s runs from points[s] to its loop successor; segments and points share indices,
+  // and the last point of a chain starts no segment.
+  bool starts_segment(std::uint32_t s) const { return next[s] != kChainEnd; }
+  // The segment before s in its loop or chain, kChainEnd at a chain's start.
+  std::uint32_t previous(std::uint32_t s) const {
+    const std::uint32_t l = loop[s];
+    if (s != loop_offset[l]) return s - 1;
+    return is_closed(l) ? loop_offset[l + 1] - 1 : kChainEnd;
+  }
   // The largest coordinate magnitude, and the spacing of doubles there (one ulp): how near two
   // points of this input can be and still differ.
   double largest_coordinate() const { return std::max({std::abs(xmin), std::abs(xmax), std::abs(ymin), std::abs(ymax)}); }
@@ -135,6 +155,12 @@ class Geometry {
   Boundary boundary_;
   std::vector<std::string> warnings_;
 };
+
+// The constraint (a chain with one region on both sides) that the edge pq lies along: p, q and
+// their midpoint within `tolerance` of it (on one segment, or across a vertex); kChainEnd for
+// none. `near` is scratch storage.
+std::uint32_t constraint_along(const Geometry& g, const Point2& p, const Point2& q, double tolerance,
+                               std::vector<std::uint32_t>& near);
 
 // The exact orientation of (a, b, c) on the input doubles: +1 left turn, -1 right turn, 0
 // collinear (CGAL's filtered exact predicate), for the checkers outside the geometry layer.

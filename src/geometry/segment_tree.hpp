@@ -30,19 +30,28 @@ class SegmentTree {
  public:
   using Point_2 = typename K::Point_2;
 
-  // Segment s runs from pts[s] to pts[next[s]].
-  void build(const std::vector<Point_2>& pts, const std::vector<std::uint32_t>& next) {
+  // Segment s runs from pts[s] to pts[next[s]]; a point whose next is `no_segment` (the end
+  // of an open chain) starts none.
+  void build(const std::vector<Point_2>& pts, const std::vector<std::uint32_t>& next, std::uint32_t no_segment) {
     segments_.clear();
+    segment_id_.clear();
     segments_.reserve(pts.size());
-    for (std::size_t s = 0; s < pts.size(); ++s)
+    for (std::size_t s = 0; s < pts.size(); ++s) {
+      if (next[s] == no_segment) continue;
       segments_.emplace_back(lift(pts[s]), lift(pts[next[s]]));
+      segment_id_.push_back(static_cast<std::uint32_t>(s));
+    }
     build_tree();
   }
   // Segment s runs from ends[s].first to ends[s].second.
   void build(const std::vector<std::pair<Point_2, Point_2>>& ends) {
     segments_.clear();
+    segment_id_.clear();
     segments_.reserve(ends.size());
-    for (const auto& [a, b] : ends) segments_.emplace_back(lift(a), lift(b));
+    for (const auto& [a, b] : ends) {
+      segment_id_.push_back(static_cast<std::uint32_t>(segments_.size()));
+      segments_.emplace_back(lift(a), lift(b));
+    }
     build_tree();
   }
 
@@ -54,7 +63,7 @@ class SegmentTree {
   // The segment nearest to p and the nearest point on it, both found in double precision.
   std::pair<Point2, std::uint32_t> closest_point(const Point_2& p) const {
     const auto [point, id] = tree_->closest_point_and_primitive(lift(p));
-    return {Point2{point.x(), point.y()}, static_cast<std::uint32_t>(id - segments_.begin())};
+    return {Point2{point.x(), point.y()}, segment_id_[static_cast<std::size_t>(id - segments_.begin())]};
   }
 
   // The box of all segments.
@@ -91,10 +100,12 @@ class SegmentTree {
   struct BoxLister {
     const CGAL::Bbox_3& query;
     const std::vector<Segment_3>& segments;
+    const std::vector<std::uint32_t>& segment_id;
     std::vector<std::uint32_t>& out;
     constexpr bool go_further() const { return true; }
     void intersection(const CGAL::Bbox_3&, const Primitive& p) {
-      if (CGAL::do_overlap(query, p.datum().bbox())) out.push_back(static_cast<std::uint32_t>(p.id() - segments.begin()));
+      if (CGAL::do_overlap(query, p.datum().bbox()))
+        out.push_back(segment_id[static_cast<std::size_t>(p.id() - segments.begin())]);
     }
     template <class Node>
     bool do_intersect(const CGAL::Bbox_3&, const Node& node) const {
@@ -102,11 +113,12 @@ class SegmentTree {
     }
   };
   void collect(const CGAL::Bbox_3& query, std::vector<std::uint32_t>& out) const {
-    BoxLister lister{query, segments_, out};
+    BoxLister lister{query, segments_, segment_id_, out};
     tree_->traversal(query, lister);
   }
 
   std::vector<Segment_3> segments_;
+  std::vector<std::uint32_t> segment_id_;  // per tree segment: its index in the caller's numbering
   std::unique_ptr<Tree> tree_;
 };
 

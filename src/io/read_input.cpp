@@ -1,4 +1,4 @@
-// Reader dispatch and the topological checks that turn segments into closed loops.
+// Reader dispatch and the topological checks that turn segments into loops and chains.
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
@@ -164,52 +164,57 @@ void check_coincident_vertices(const InputPolylines& input, const Incidence& inc
            " have the same coordinates: loops touch or a loop touches itself");
 }
 
+// Every used vertex has two segments, or is a junction of more (where the chains between
+// junctions meet: interfaces between regions, which the geometry layer judges). An end of an
+// open polyline bounds nothing.
 void check_degrees(const InputPolylines& input, const Incidence& inc) {
   std::uint32_t first_end = kNone;
-  std::uint32_t first_junction = kNone;
   std::size_t ends = 0;
-  std::size_t junctions = 0;
-  for (std::uint32_t v = 0; v < input.points.size(); ++v) {
+  for (std::uint32_t v = 0; v < input.points.size(); ++v)
     if (inc.degree(v) == 1 && ends++ == 0) first_end = v;
-    if (inc.degree(v) > 2 && junctions++ == 0) first_junction = v;
-  }
-  const std::string rule = ": segments must form closed loops (";
   if (ends > 0) {
     fail(input, point_line(input, first_end),
-         input.vertex_name(first_end) + " is an open polyline end" + rule + std::to_string(ends) +
-             " such vertices)");
-  }
-  if (junctions > 0) {
-    fail(input, point_line(input, first_junction),
-         input.vertex_name(first_junction) + " is a junction of " +
-             std::to_string(inc.degree(first_junction)) + " segments" + rule +
-             std::to_string(junctions) + " such vertices)");
+         input.vertex_name(first_end) + " is an open polyline end: segments must form closed loops (" +
+             std::to_string(ends) + " such vertices)");
   }
 }
 
-// Every used vertex has exactly two segments here, so each component is one cycle.
-// Scanning segments in file order makes each loop start at its lowest-index segment.
+// The chain of segments from segment s, leaving vertex `from`, up to the next junction (or
+// back to `from` around a loop without one).
+InputLoop walk_chain(const InputPolylines& input, const Incidence& inc, std::vector<bool>& visited,
+                     std::uint32_t s, std::uint32_t from) {
+  const auto& segs = input.segments;
+  InputLoop chain;
+  chain.line = segs[s].line;
+  chain.vertices.push_back(from);
+  visited[s] = true;
+  std::uint32_t current = s;
+  std::uint32_t v = other_end(segs[s], from);
+  while (v != from && inc.degree(v) == 2) {
+    chain.vertices.push_back(v);
+    const std::uint32_t* pair = &inc.segment[inc.offset[v]];
+    current = pair[0] == current ? pair[1] : pair[0];
+    visited[current] = true;
+    v = other_end(segs[current], v);
+  }
+  chain.closed = v == from && inc.degree(v) == 2;
+  if (!chain.closed) chain.vertices.push_back(v);
+  return chain;
+}
+
+// Chains between junctions first (from each junction, in vertex order), then the loops with
+// no junction; scanning segments in file order makes each loop start at its lowest-index
+// segment.
 void walk_loops(InputPolylines& input, const Incidence& inc) {
   const auto& segs = input.segments;
   std::vector<bool> visited(segs.size(), false);
-  for (std::uint32_t s = 0; s < segs.size(); ++s) {
-    if (visited[s]) continue;
-    InputLoop loop;
-    loop.line = segs[s].line;
-    const std::uint32_t start = segs[s].a;
-    loop.vertices.push_back(start);
-    visited[s] = true;
-    std::uint32_t current = s;
-    std::uint32_t v = segs[s].b;
-    while (v != start) {
-      loop.vertices.push_back(v);
-      const std::uint32_t* pair = &inc.segment[inc.offset[v]];
-      current = pair[0] == current ? pair[1] : pair[0];
-      visited[current] = true;
-      v = other_end(segs[current], v);
-    }
-    input.loops.push_back(std::move(loop));
+  for (std::uint32_t v = 0; v < input.points.size(); ++v) {
+    if (inc.degree(v) <= 2) continue;
+    for (std::uint32_t k = inc.offset[v]; k < inc.offset[v + 1]; ++k)
+      if (!visited[inc.segment[k]]) input.loops.push_back(walk_chain(input, inc, visited, inc.segment[k], v));
   }
+  for (std::uint32_t s = 0; s < segs.size(); ++s)
+    if (!visited[s]) input.loops.push_back(walk_chain(input, inc, visited, s, segs[s].a));
 }
 
 }  // namespace

@@ -101,7 +101,7 @@ void write_input(const InputPolylines& input, const Frame& frame, std::ostream& 
       out << (k ? " " : "");
       frame.point(out, pts[loop.vertices[k]].x, pts[loop.vertices[k]].y);
     }
-    out << 'Z';
+    if (loop.closed) out << 'Z';
   }
   if (input.loops.empty()) {
     for (const InputSegment& s : input.segments) {

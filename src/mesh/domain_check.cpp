@@ -89,29 +89,90 @@ RegionSplitMesh split_by_region(const Mesh& m) {
   return split;
 }
 
-// The regions whose outline is not closed into one loop per input loop around them: around
-// each region, every node must have two edges, and the loops must number as the input loops
-// with the region on one side.
+double loop_perimeter(const Boundary& b, std::size_t l) {
+  double perimeter = 0;
+  for (std::uint32_t s = b.loop_offset[l]; s < b.loop_offset[l + 1]; ++s)
+    if (b.starts_segment(s)) perimeter += distance(b.points[s], b.points[b.next[s]]);
+  return perimeter;
+}
+
+// The constraints (chains with one region on both sides) that the mesh's edges do not cover end
+// to end: the edges along each must add up to its length.
+std::size_t unfollowed_constraints(const Mesh& mesh, const Geometry& g, double tolerance) {
+  const Boundary& b = g.boundary();
+  if (!b.has_constraints()) return 0;
+  std::vector<double> covered(b.num_loops(), 0.0);
+  std::vector<std::uint32_t> near;
+  for (const SharedEdge& e : shared_edges(mesh)) {
+    const Point2 p{mesh.xy[2 * e.nodes[0]], mesh.xy[2 * e.nodes[0] + 1]};
+    const Point2 q{mesh.xy[2 * e.nodes[1]], mesh.xy[2 * e.nodes[1] + 1]};
+    const std::uint32_t chain = constraint_along(g, p, q, tolerance, near);
+    if (chain != kChainEnd) covered[chain] += distance(p, q);
+  }
+  std::size_t unfollowed = 0;
+  for (std::uint32_t l = 0; l < b.num_loops(); ++l) {
+    if (!b.is_constraint(l)) continue;
+    const double length = loop_perimeter(b, l);
+    unfollowed += std::abs(covered[l] - length) > 1e-6 * length + 4 * tolerance;
+  }
+  return unfollowed;
+}
+
+// The closed outlines the loops and chains `lines` form, chains joined at their junctions.
+std::size_t closed_outlines(const Boundary& b, const std::vector<std::uint32_t>& lines) {
+  std::vector<std::array<std::uint32_t, 2>> ends;
+  std::vector<std::uint32_t> points;
+  for (const std::uint32_t l : lines) {
+    const std::uint32_t first = b.loop_offset[l], last = b.loop_offset[l + 1] - 1;
+    ends.push_back({b.first_copy[first], b.first_copy[b.is_closed(l) ? first : last]});
+    points.insert(points.end(), ends.back().begin(), ends.back().end());
+  }
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  auto local = [&](std::uint32_t p) {
+    return static_cast<std::uint32_t>(std::lower_bound(points.begin(), points.end(), p) - points.begin());
+  };
+  DisjointSets sets(points.size());
+  for (const auto& [p, q] : ends) sets.unite(local(p), local(q));
+  std::size_t outlines = 0;
+  for (std::uint32_t k = 0; k < points.size(); ++k) outlines += sets.find(k) == k;
+  return outlines;
+}
+
+// Per region, the closed outlines around it in the input.
+std::vector<std::size_t> input_outlines(const Boundary& b) {
+  std::vector<std::vector<std::uint32_t>> beside(b.regions.size());
+  for (std::uint32_t l = 0; l < b.num_loops(); ++l) {
+    if (b.is_constraint(l)) continue;  // inside the region, not around it
+    for (const std::int32_t r : {b.left_region[l], b.right_region[l]})
+      if (r != kNoRegion) beside[r].push_back(l);
+  }
+  std::vector<std::size_t> outlines(b.regions.size(), 0);
+  for (std::size_t r = 0; r < b.regions.size(); ++r) outlines[r] = closed_outlines(b, beside[r]);
+  return outlines;
+}
+
+// The closed outlines of the domain: its outer loops, and its outer chains joined.
+std::size_t domain_outlines(const Boundary& b) {
+  std::vector<std::uint32_t> outer;
+  for (std::uint32_t l = 0; l < b.num_loops(); ++l)
+    if (!b.is_interface(l)) outer.push_back(l);
+  return closed_outlines(b, outer);
+}
+
+// The regions whose outline is not closed into the loops of the input around them: around
+// each region, every node must have two edges, and the loops must number as in the input.
 std::vector<char> misfit_outlines(const RegionSplitMesh& split, const std::vector<std::array<std::uint32_t, 2>>& edges,
                                   const Boundary& b) {
-  std::vector<std::size_t> found(b.regions.size(), 0), expected(b.regions.size(), 0);
+  std::vector<std::size_t> found(b.regions.size(), 0);
   std::vector<char> open(b.regions.size(), 0);
   visit_edge_loops(split.node.size(), edges, [&](std::uint32_t n, std::uint32_t degree, bool stands_for_loop) {
     if (degree != 2) open[split.region[n]] = 1;
     if (stands_for_loop) ++found[split.region[n]];
   });
-  for (std::size_t l = 0; l < b.num_loops(); ++l)
-    for (const std::int32_t r : {b.left_region[l], b.right_region[l]})
-      if (r != kNoRegion) ++expected[r];
+  const std::vector<std::size_t> expected = input_outlines(b);
   for (std::size_t r = 0; r < b.regions.size(); ++r) open[r] = open[r] || found[r] != expected[r];
   return open;
-}
-
-double loop_perimeter(const Boundary& b, std::size_t l) {
-  double perimeter = 0;
-  for (std::uint32_t s = b.loop_offset[l]; s < b.loop_offset[l + 1]; ++s)
-    perimeter += distance(b.points[s], b.points[b.next[s]]);
-  return perimeter;
 }
 
 // The area error the boundary-node tolerance allows for a piece of the domain of this area and
@@ -139,7 +200,7 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
   const Boundary& b = g.boundary();
   std::vector<std::array<std::uint32_t, 2>> edges;
   MeshCheckReport r = check_mesh(mesh, length_tolerance(b), edges);
-  r.input_loops = b.num_outer_loops();
+  r.input_loops = domain_outlines(b);
   boundary_loops(mesh, edges, r);
   if (!regions_match(mesh, b)) {
     // Regions that are not the domain's cannot be checked one by one: the mesh is refused.
@@ -225,6 +286,7 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
     }
     r.misfit_regions = static_cast<std::size_t>(std::count(misfit.begin(), misfit.end(), 1));
   }
+  r.unfollowed_constraints = unfollowed_constraints(mesh, g, tolerance);
   return r;
 }
 

@@ -168,6 +168,7 @@ std::string MeshCheckReport::problems() const {
     sep = " ";
   }
   item("misfit_regions", misfit_regions);
+  item("unfollowed_constraints", unfollowed_constraints);
   return s.str();
 }
 

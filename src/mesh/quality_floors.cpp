@@ -1,6 +1,8 @@
 // The quality floors against the domain's input angles (check_quality_floors).
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "core/measures.hpp"
@@ -19,19 +21,47 @@ struct SmallInputAngle {
   double angle_deg;
 };
 
+// The angle counter-clockwise from the direction o->n to o->p, in degrees (0..360).
+double turn_deg(const Point2& o, const Point2& n, const Point2& p) {
+  const double angle = std::atan2(p.y - o.y, p.x - o.x) - std::atan2(n.y - o.y, n.x - o.x);
+  return std::fmod(angle * 180.0 / M_PI + 720.0, 360.0);
+}
+
 std::vector<SmallInputAngle> small_input_angles(const Boundary& b) {
   std::vector<SmallInputAngle> out;
-  std::vector<std::uint32_t> prev(b.points.size());
-  for (std::uint32_t s = 0; s < b.points.size(); ++s) prev[b.next[s]] = s;
+  std::vector<std::pair<std::uint32_t, Point2>> junction_neighbours;  // (junction, the chain's next point)
   for (std::uint32_t v = 0; v < b.points.size(); ++v) {
-    const Point2 o = b.points[v], n = b.points[b.next[v]], p = b.points[prev[v]];
+    const std::uint32_t prev = b.previous(v);
+    if (prev == kChainEnd || b.next[v] == kChainEnd) {
+      junction_neighbours.emplace_back(b.first_copy[v], b.points[prev == kChainEnd ? b.next[v] : prev]);
+      continue;
+    }
+    const Point2 o = b.points[v], n = b.points[b.next[v]], p = b.points[prev];
     // The domain lies left of every loop: its angle at v turns counter-clockwise from the
     // outgoing edge to the incoming one.
-    double angle = std::atan2(p.y - o.y, p.x - o.x) - std::atan2(n.y - o.y, n.x - o.x);
-    angle = std::fmod(angle * 180.0 / M_PI + 720.0, 360.0);
+    const double angle = turn_deg(o, n, p);
     if (angle < 2 * kFloorAngleDeg) out.push_back({o, p, n, angle});
     // An interface has a region on its right too, where the angle is the rest of the turn.
     if (b.is_interface(b.loop[v]) && 360.0 - angle < 2 * kFloorAngleDeg) out.push_back({o, n, p, 360.0 - angle});
+  }
+  // At a junction, the angles between neighbouring chains (some may lie outside the domain:
+  // excusing a corner there excuses nothing).
+  std::sort(junction_neighbours.begin(), junction_neighbours.end(), [&](const auto& x, const auto& y) {
+    if (x.first != y.first) return x.first < y.first;
+    const Point2& o = b.points[x.first];
+    return std::atan2(x.second.y - o.y, x.second.x - o.x) < std::atan2(y.second.y - o.y, y.second.x - o.x);
+  });
+  for (std::size_t i = 0; i < junction_neighbours.size();) {
+    std::size_t j = i;
+    while (j < junction_neighbours.size() && junction_neighbours[j].first == junction_neighbours[i].first) ++j;
+    const Point2 o = b.points[junction_neighbours[i].first];
+    for (std::size_t k = i; k < j; ++k) {
+      const Point2& n = junction_neighbours[k].second;
+      const Point2& p = junction_neighbours[k + 1 < j ? k + 1 : i].second;
+      const double angle = turn_deg(o, n, p);
+      if (angle < 2 * kFloorAngleDeg) out.push_back({o, p, n, angle});
+    }
+    i = j;
   }
   return out;
 }

@@ -47,7 +47,8 @@ std::size_t Domain::num_interfaces() const {
 
 std::size_t Domain::num_features() const {
   std::size_t n = 0;
-  for (std::uint8_t f : impl_->geometry->boundary().is_feature) n += f;
+  const Boundary& b = impl_->geometry->boundary();
+  for (std::size_t v = 0; v < b.points.size(); ++v) n += b.is_feature[v] && b.first_copy[v] == v;  // a junction once
   return n;
 }
 

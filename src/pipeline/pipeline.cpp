@@ -152,6 +152,17 @@ QuadtreeSnapshot snapshot_of(const Quadtree& tree, const Mesh& mesh) {
   return s;
 }
 
+// Recombination keeps the band's edges along constraints: with one region on both sides,
+// nothing else tells them from the edges it may remove.
+KeptEdge constraint_edges(const Mesh& mesh, const Geometry& geometry) {
+  if (!geometry.boundary().has_constraints()) return {};
+  const double tolerance = length_tolerance(geometry.boundary());
+  return [&mesh, &geometry, tolerance, near = std::vector<std::uint32_t>()](std::uint32_t a, std::uint32_t b) mutable {
+    const Point2 p{mesh.xy[2 * a], mesh.xy[2 * a + 1]}, q{mesh.xy[2 * b], mesh.xy[2 * b + 1]};
+    return constraint_along(geometry, p, q, tolerance, near) != kChainEnd;
+  };
+}
+
 }  // namespace
 
 MeshResult generate_mesh(const Domain& domain, const Options& options) {
@@ -206,7 +217,7 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
     const int iterations = options.smooth ? options.smoothing_iterations : 0;
     smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations,
            fitted.may_slide_to);
-    recombine_band(fitted.mesh, kMinRecombinedQuadJacobian);
+    recombine_band(fitted.mesh, kMinRecombinedQuadJacobian, constraint_edges(fitted.mesh, geometry));
     smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations,
            fitted.may_slide_to);
     clock.lap("smooth");

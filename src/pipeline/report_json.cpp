@@ -55,7 +55,8 @@ std::string check_json(const MeshCheckReport& r) {
       {"unused_nodes", r.unused_nodes}, {"boundary_edges", r.boundary_edges},
       {"open_boundary_nodes", r.open_boundary_nodes}, {"boundary_loops", r.boundary_loops},
       {"input_loops", r.input_loops}, {"nodes_off_boundary", r.nodes_off_boundary},
-      {"missing_features", r.missing_features}, {"cells_outside", r.cells_outside}, {"misfit_regions", r.misfit_regions}};
+      {"missing_features", r.missing_features}, {"cells_outside", r.cells_outside}, {"misfit_regions", r.misfit_regions},
+      {"unfollowed_constraints", r.unfollowed_constraints}};
   for (const auto& [name, value] : counts) s += std::string(", \"") + name + "\": " + number(value);
   return s + ", \"area_error\": " + number(r.area_error) + ", \"area_tolerance\": " + number(r.area_tolerance) + "}";
 }

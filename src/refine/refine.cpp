@@ -2,26 +2,70 @@
 
 #include "quadtree/subdivide.hpp"
 
+#include <algorithm>
+#include <utility>
+#include <vector>
+
+#include "core/disjoint_sets.hpp"
+
 #include <string>
 
 namespace mixquad {
+
+namespace {
+
+// The connected stretches of the segments [first, last) (sorted), chains joined at their
+// junctions: the chains meeting at one are one piece.
+int count_pieces(const std::uint32_t* first, const std::uint32_t* last, const Boundary& boundary) {
+  const auto n = static_cast<std::size_t>(last - first);
+  DisjointSets pieces(n);
+  auto local = [&](std::uint32_t s) {
+    const std::uint32_t* at = std::lower_bound(first, last, s);
+    return at != last && *at == s ? static_cast<std::size_t>(at - first) : n;
+  };
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> junction_ends;  // (junction, local segment)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t s = first[i], prev = boundary.previous(s), end = boundary.next[s];
+    if (prev == kChainEnd) junction_ends.emplace_back(boundary.first_copy[s], i);
+    else if (const std::size_t j = local(prev); j < n) pieces.unite(i, j);
+    if (boundary.next[end] == kChainEnd) junction_ends.emplace_back(boundary.first_copy[end], i);
+  }
+  std::sort(junction_ends.begin(), junction_ends.end());
+  for (std::size_t k = 1; k < junction_ends.size(); ++k)
+    if (junction_ends[k].first == junction_ends[k - 1].first) pieces.unite(junction_ends[k].second, junction_ends[k - 1].second);
+  int count = 0;
+  for (std::size_t i = 0; i < n; ++i) count += pieces.find(i) == i;
+  return count;
+}
+
+}  // namespace
 
 BoundaryComplexity boundary_complexity(const Quadtree& tree, std::size_t leaf, const Boundary& boundary) {
   const std::uint32_t* first = tree.seg_id.data() + tree.seg_offset[leaf];
   const std::uint32_t* last = tree.seg_id.data() + tree.seg_offset[leaf + 1];
   const Box box = tree.lattice.box(tree.leaves[leaf]);
   BoundaryComplexity c;
+  // Features strictly inside the leaf, a junction once however many chains end there.
+  std::uint32_t counted = kChainEnd;
+  auto count_feature = [&](std::uint32_t v) {
+    const Point2& p = boundary.points[v];
+    if (c.features >= 2 || !boundary.is_feature[v] || boundary.first_copy[v] == counted) return;
+    if (!(p.x > box.xmin && p.x < box.xmax && p.y > box.ymin && p.y < box.ymax)) return;
+    counted = boundary.first_copy[v];
+    ++c.features;
+  };
+  bool at_junction = false;
   for (const std::uint32_t* s = first; s != last; ++s) {
-    const std::uint32_t l = boundary.loop[*s];
-    const std::uint32_t prev = *s == boundary.loop_offset[l] ? boundary.loop_offset[l + 1] - 1 : *s - 1;
     // A piece starts at every segment whose predecessor does not meet the leaf (the lists
     // are sorted).
+    const std::uint32_t prev = boundary.previous(*s), end = boundary.next[*s];
     if (c.pieces < 2 && !std::binary_search(first, last, prev)) ++c.pieces;
-    const Point2& v = boundary.points[*s];
-    if (c.features < 2 && boundary.is_feature[*s] && v.x > box.xmin && v.x < box.xmax && v.y > box.ymin && v.y < box.ymax)
-      ++c.features;
-    if (c.pieces > 1 && c.features > 1) break;
+    count_feature(*s);
+    if (boundary.next[end] == kChainEnd) count_feature(end);  // a chain's last point starts no segment
+    at_junction = at_junction || prev == kChainEnd || boundary.next[end] == kChainEnd;
+    if (c.pieces > 1 && c.features > 1 && !at_junction) break;
   }
+  if (at_junction) c.pieces = std::min(2, count_pieces(first, last, boundary));
   return c;
 }
 

@@ -352,11 +352,23 @@ TEST_F(Readers, TopologyErrors) {
   expect_error(
       "open.poly", "# open\n" + square_with("3 0\n1 1 2\n2 2 3\n3 3 4\n"), 3,
       "vertex 1 is an open polyline end: segments must form closed loops (2 such vertices)");
-  expect_error(
-      "junction.poly",
-      "6 2 0 0\n1 0 0\n2 10 0\n3 10 10\n4 0 10\n5 3 6\n6 6 3\n"
-      "7 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 1 5\n6 5 6\n7 6 1\n",
-      2, "vertex 1 is a junction of 4 segments: segments must form closed loops (1 such vertices)");
+}
+
+// Junctions (vertices of three or more segments) split the segments into chains; the geometry
+// layer decides whether they separate regions.
+TEST_F(Readers, JunctionsSplitTheSegmentsIntoChains) {
+  // A square split by a line from vertex 2 to vertex 4, and a loop with no junction.
+  const auto input = load("chains.poly",
+                          "8 2 0 0\n1 0 0\n2 10 0\n3 10 10\n4 0 10\n5 20 0\n6 30 0\n7 30 10\n8 20 10\n"
+                          "9 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 2 4\n6 5 6\n7 6 7\n8 7 8\n9 8 5\n");
+  ASSERT_EQ(input.loops.size(), 4u);
+  const std::vector<std::vector<std::uint32_t>> chains = {{1, 0, 3}, {1, 2, 3}, {1, 3}};
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_FALSE(input.loops[k].closed) << k;
+    EXPECT_EQ(input.loops[k].vertices, chains[k]) << k;
+  }
+  EXPECT_TRUE(input.loops[3].closed);
+  EXPECT_EQ(input.loops[3].vertices, (std::vector<std::uint32_t>{4, 5, 6, 7}));
 }
 
 TEST_F(Readers, ZeroBasedMessagesUseTheFilesNumbering) {
@@ -493,7 +505,8 @@ TEST(SharedData, BadInputs) {
                                            "bad_hole_touching_outer.poly",
                                            "bad_hole_crossing_outer.poly",
                                            "bad_empty_domain.poly",
-                                           "bad_clockwise_outer.poly"};
+                                           "bad_clockwise_outer.poly",
+                                           "bad_hole_sharing_outer_vertex.poly"};
   // The key phrase of each rejection, after the shared README's table.
   const std::map<std::string, std::string> phrase = {
       {"bad_open_polyline.poly", "vertex 1 is an open polyline end"},
@@ -516,7 +529,6 @@ TEST(SharedData, BadInputs) {
       {"bad_binary_garbage.poly", "binary data (NUL byte at offset 125)"},
       {"bad_decimal_comma.poly", "x: expected a number, got '10,5'"},
       {"bad_dimension_3.poly", "dimension must be 2, got 3"},
-      {"bad_hole_sharing_outer_vertex.poly", "vertex 1 is a junction of 4 segments"},
       {"bad_islands_touching.poly", "vertices 3 and 5 have the same coordinates"},
       {"bad_zero_width_spike.poly", "duplicate segment 5-4"},
       {"bad_segment_count_too_large.poly", "declares 6 segments but only 5 data lines follow"},

@@ -4,7 +4,8 @@ Every generator takes a random.Random and returns (loops, note): loops is a list
 polylines (lists of (x, y), not repeating the first point), nested by the even-odd rule (no
 hole points), and note says in a few words what was drawn. Shapes are then moved by
 `similarity` (rotation, uniform scale, offset), so that edges leave the quadtree's axes and
-vertices its lattice.
+vertices its lattice. A family of plane subdivisions returns a Pslg (points and segments
+meeting at T- and X-junctions) in place of the loops.
 """
 import math
 import os
@@ -311,6 +312,103 @@ def lattice_regions(rng):
     return loops, f"unit square with {len(loops) - 1} rectangles on sixteenths", seeds
 
 
+class Pslg:
+    """Points, segments (index pairs) that may meet at junctions, and hole points."""
+
+    def __init__(self, points, segments, holes=()):
+        self.points, self.segments, self.holes = points, segments, list(holes)
+
+    def smallest_angle(self):
+        """The smallest angle between neighbouring segments around any vertex."""
+        around = {}
+        for a, b in self.segments:
+            for v, w in ((a, b), (b, a)):
+                (x, y), (x1, y1) = self.points[v], self.points[w]
+                around.setdefault(v, []).append(math.atan2(y1 - y, x1 - x))
+        best = 180.0
+        for angles in around.values():
+            angles.sort()
+            for k, a in enumerate(angles):
+                gap = math.degrees((angles[(k + 1) % len(angles)] - a) % (2 * math.pi)) if len(angles) > 1 else 360.0
+                best = min(best, gap if gap > 0 else 360.0)
+        return best
+
+
+def junction_regions(rng):
+    """A grid of m x n quadrilaterals, its inner vertices jittered and its edges bent, with
+    some inner edges removed (faces merge; T-junctions appear where X-junctions were, and
+    edges left dangling are removed too): each face a region with a label, or unseeded (label
+    0); now and then a hole point removes a face. Returns (Pslg, note, seeds)."""
+    m, n = rng.randint(1, 6), rng.randint(1, 6)
+    if m * n == 1:
+        m = 2
+    jitter = rng.choice([0.0, 0.1, 0.2])
+    removal = rng.choice([0.0, 0.2, 0.4])
+    vid = lambda i, j: j * (m + 1) + i
+    pts = []
+    for j in range(n + 1):
+        for i in range(m + 1):
+            dx = rng.uniform(-jitter, jitter) if 0 < i < m else 0.0
+            dy = rng.uniform(-jitter, jitter) if 0 < j < n else 0.0
+            pts.append((i + dx, j + dy))
+    edges = {}  # edge -> the cells beside it
+    for j in range(n):
+        for i in range(m):
+            corners = [vid(i, j), vid(i + 1, j), vid(i + 1, j + 1), vid(i, j + 1)]
+            for k in range(4):
+                e = tuple(sorted((corners[k], corners[(k + 1) % 4])))
+                edges.setdefault(e, []).append((i, j))
+    cells = {(i, j): k for k, (i, j) in enumerate((i, j) for j in range(n) for i in range(m))}
+    parent = list(range(len(cells)))
+    find = lambda x: x if parent[x] == x else find(parent[x])
+    kept = []
+    for e, beside in edges.items():
+        if len(beside) == 2 and rng.random() < removal:
+            parent[find(cells[beside[0]])] = find(cells[beside[1]])
+        else:
+            kept.append(e)
+    while True:  # edges left dangling
+        degree = {}
+        for a, b in kept:
+            degree[a] = degree.get(a, 0) + 1
+            degree[b] = degree.get(b, 0) + 1
+        left = [e for e in kept if degree[e[0]] > 1 and degree[e[1]] > 1]
+        if len(left) == len(kept):
+            break
+        kept = left
+    # Bend edges: up to three inner points, off the straight line by up to 5 % of a cell.
+    points, segments = list(pts), []
+    bend = rng.choice([0.0, 0.02, 0.05])
+    for a, b in kept:
+        (xa, ya), (xb, yb) = pts[a], pts[b]
+        pieces = rng.randint(1, 4)
+        chain = [a]
+        for k in range(1, pieces):
+            t = k / pieces
+            off = rng.uniform(-bend, bend)
+            points.append((xa + t * (xb - xa) - off * (yb - ya), ya + t * (yb - ya) + off * (xb - xa)))
+            chain.append(len(points) - 1)
+        chain.append(b)
+        segments += list(zip(chain, chain[1:]))
+    # One seed per face, at the centroid of one of its cells; labels repeat between faces.
+    faces = {}
+    for (i, j), k in cells.items():
+        faces.setdefault(find(k), []).append((i, j))
+    seeds, holes = [], []
+    for members in faces.values():
+        i, j = rng.choice(members)
+        quad = [pts[vid(i, j)], pts[vid(i + 1, j)], pts[vid(i + 1, j + 1)], pts[vid(i, j + 1)]]
+        cx, cy = sum(q[0] for q in quad) / 4, sum(q[1] for q in quad) / 4
+        if rng.random() < 0.1 and len(faces) > 1 and not holes:
+            holes.append((cx, cy))
+        elif rng.random() < 0.85:
+            seeds.append((cx, cy, rng.randint(1, 6)))
+    moved, note = similarity([points, [(x, y) for x, y, _ in seeds], holes], rng, scale_exp=(-6, 6))
+    moved_seeds = [(x, y, label) for (x, y), (_, _, label) in zip(moved[1], seeds)]
+    note = f"{m} x {n} grid, {len(faces)} faces, jitter {jitter}, bend {bend}, {len(holes)} holes " + note
+    return Pslg(moved[0], segments, moved[2]), note, moved_seeds
+
+
 def font_files():
     roots = ["/usr/share/fonts/truetype/dejavu", "/usr/share/fonts/truetype/freefont",
              "/usr/share/fonts/truetype/liberation2", "/usr/share/fonts/truetype/wqy"]
@@ -407,27 +505,26 @@ FAMILIES = {
     "glyph": glyph,
     "nested_regions": nested_regions,
     "lattice_regions": lattice_regions,
+    "junction_regions": junction_regions,
 }
 
 
 def write_poly(path, loops, note, seeds=()):
-    lines = [f"# {note}"]
-    n = sum(len(l) for l in loops)
-    lines.append(f"{n} 2 0 0")
-    k = 1
-    for loop in loops:
-        for x, y in loop:
-            lines.append(f"{k} {x!r} {y!r}")
-            k += 1
-    lines.append(f"{n} 0")
-    k, s = 1, 1
-    for loop in loops:
-        first = k
-        for i in range(len(loop)):
-            lines.append(f"{s} {first + i} {first + (i + 1) % len(loop)}")
-            s += 1
-        k += len(loop)
-    lines.append("0")
+    """Loops (or a Pslg) and regional attributes as a Triangle .poly file."""
+    if isinstance(loops, Pslg):
+        points, segments, holes = loops.points, loops.segments, loops.holes
+    else:
+        points, segments, holes = [p for loop in loops for p in loop], [], []
+        first = 0
+        for loop in loops:
+            segments += [(first + i, first + (i + 1) % len(loop)) for i in range(len(loop))]
+            first += len(loop)
+    lines = [f"# {note}", f"{len(points)} 2 0 0"]
+    lines += [f"{k + 1} {x!r} {y!r}" for k, (x, y) in enumerate(points)]
+    lines.append(f"{len(segments)} 0")
+    lines += [f"{k + 1} {a + 1} {b + 1}" for k, (a, b) in enumerate(segments)]
+    lines.append(f"{len(holes)}")
+    lines += [f"{k + 1} {x!r} {y!r}" for k, (x, y) in enumerate(holes)]
     if seeds:
         lines.append(f"{len(seeds)}")
         lines += [f"{i + 1} {x!r} {y!r} {label} -1" for i, (x, y, label) in enumerate(seeds)]

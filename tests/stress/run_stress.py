@@ -37,6 +37,8 @@ OPTION_SETS = [f"-s {s}" for s in range(2, 10)] + [f"-a {a} -s {s}" for a in ran
 
 
 def smallest_angle(loops):
+    if isinstance(loops, families.Pslg):
+        return loops.smallest_angle()
     best = 180.0
     for loop in loops:
         n = len(loop)
@@ -57,11 +59,12 @@ def make_case(seed, index, names):
     return family, loops, note, seeds, opts
 
 
-def meshcheck_report(vtk, poly, seeds, tmp, timeout):
-    """meshcheck.py's report of the mesh, or for a multi-region case the worst of its regions'
-    reports (each region's cells against its part of the domain): a criterion fails if it
-    fails in any region, the quality is the worst region's."""
-    if not seeds:
+def meshcheck_report(vtk, poly, by_face, tmp, timeout):
+    """meshcheck.py's report of the mesh, or for a multi-region case (or one with junctions,
+    which meshcheck.py does not read) the worst of its faces' reports (each face's cells
+    against the face): a criterion fails if it fails in any face, the quality is the worst
+    face's."""
+    if not by_face:
         m = subprocess.run(["/usr/bin/python3", MESHCHECK, vtk, "--input", poly, "--json"],
                            capture_output=True, text=True, timeout=timeout)
         return json.loads(m.stdout)
@@ -95,7 +98,8 @@ def judge(binary, case_id, family, loops, note, seeds, opts, args):
         if args.no_meshcheck or not os.path.exists(MESHCHECK):
             return {"family": family, "status": "ok", "seconds": seconds}
         try:
-            rep = meshcheck_report(base + ".vtk", poly, seeds, tmp, args.timeout * 3)
+            by_face = bool(seeds) or isinstance(loops, families.Pslg)
+            rep = meshcheck_report(base + ".vtk", poly, by_face, tmp, args.timeout * 3)
         except Exception as e:  # a checker that cannot judge is a failure to look at
             return keep(poly, case_id, family, opts, f"meshcheck failed: {e}", seconds, args)
         problems = [k for k, v in rep["criteria"].items() if not v]
@@ -149,7 +153,7 @@ def main():
         family, loops, note, seeds, opts = make_case(args.seed, i, names)
         case_id = f"{family}_s{args.seed}_{i}"
         result = judge(args.binary, case_id, family, loops, note, seeds, opts, args)
-        result.update(case=i, note=note, opts=opts, vertices=sum(len(l) for l in loops))
+        result.update(case=i, note=note, opts=opts, vertices=len(loops.points) if isinstance(loops, families.Pslg) else sum(len(l) for l in loops))
         return result
 
     table = {n: {"cases": 0, "rejected": 0, "fail": 0, "floor": 0, "slowest": (0.0, "")} for n in names}

@@ -15,6 +15,12 @@
   lattice, labelled 1..9, the plate 10, one insert's corner a vertex of degree 2 at 1e-3 of
   its neighbour (a small feature next to an interface).
 
+- grid_3x3.poly: 3 x 3 touching squares labelled 1..9, meeting at X-junctions.
+- stator_slots.poly: an annulus with six slots open to the bore and closed by its circle
+  (T-junctions); iron, copper and air labelled.
+- neighbours.poly: three countries sharing bent borders that meet at a triple point, a lake
+  in one (a hole point), turned off the axes.
+
 Shapely finds a point inside the rotor's iron; every other seed is placed by construction.
 """
 import math
@@ -29,26 +35,50 @@ from check_regions import read_poly  # noqa: E402  (the one .poly reader of the 
 OUT = os.path.join(HERE, "..", "data", "regions")
 
 
-def write_poly(path, header, loops, holes, seeds):
-    """loops: lists of (x, y); holes: (x, y); seeds: (x, y, label, max_area)."""
-    points = [p for loop in loops for p in loop]
+def write_pslg(path, header, points, segments, holes, seeds):
+    """points: (x, y); segments: 0-based index pairs; holes: (x, y); seeds: (x, y, label, max_area)."""
     lines = [f"# {h}" for h in header]
     lines.append(f"{len(points)} 2 0 0")
     lines += [f"{i + 1} {x!r} {y!r}" for i, (x, y) in enumerate(points)]
-    segments = []
-    base = 0
-    for loop in loops:
-        n = len(loop)
-        segments += [(base + k + 1, base + (k + 1) % n + 1) for k in range(n)]
-        base += n
     lines.append(f"{len(segments)} 0")
-    lines += [f"{i + 1} {a} {b}" for i, (a, b) in enumerate(segments)]
+    lines += [f"{i + 1} {a + 1} {b + 1}" for i, (a, b) in enumerate(segments)]
     lines.append(f"{len(holes)}")
     lines += [f"{i + 1} {x!r} {y!r}" for i, (x, y) in enumerate(holes)]
     lines.append(f"{len(seeds)}")
     lines += [f"{i + 1} {x!r} {y!r} {label} {area!r}" for i, (x, y, label, area) in enumerate(seeds)]
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
+
+
+def write_poly(path, header, loops, holes, seeds):
+    """loops: lists of (x, y); holes: (x, y); seeds: (x, y, label, max_area)."""
+    points = [p for loop in loops for p in loop]
+    segments = []
+    base = 0
+    for loop in loops:
+        n = len(loop)
+        segments += [(base + k, base + (k + 1) % n) for k in range(n)]
+        base += n
+    write_pslg(path, header, points, segments, holes, seeds)
+
+
+class Drawing:
+    """Points (merged by exact coordinates) and the segments between them."""
+
+    def __init__(self):
+        self.points, self.segments, self.index = [], [], {}
+
+    def point(self, p):
+        if p not in self.index:
+            self.index[p] = len(self.points)
+            self.points.append(p)
+        return self.index[p]
+
+    def polyline(self, pts, closed=False):
+        ids = [self.point(p) for p in pts]
+        if closed:
+            ids.append(ids[0])
+        self.segments += list(zip(ids, ids[1:]))
 
 
 def circle(radius, n, phase):
@@ -111,6 +141,63 @@ def rotor_bars(shared):
                loops, [], seeds)
 
 
+def grid_3x3():
+    d = Drawing()
+    for k in range(4):
+        d.polyline([(float(i), float(k)) for i in range(4)])
+        d.polyline([(float(k), float(i)) for i in range(4)])
+    seeds = [(i + 0.5, j + 0.5, 1 + i + 3 * j, -1.0) for j in range(3) for i in range(3)]
+    write_pslg(os.path.join(OUT, "grid_3x3.poly"),
+               ["grid_3x3: a square of 3 x 3 touching unit squares on lattice lines, labels 1..9; four",
+                "X-junctions inside and eight T-junctions on the outline",
+                "written by scripts/make_region_inputs.py for mixquad"],
+               d.points, d.segments, [], seeds)
+
+
+def stator_slots():
+    """An annulus (radii 5 and 10) with six slots cut into the iron from the bore, each closed
+    by the bore's own circle: the slot sides meet it at T-junctions."""
+    d = Drawing()
+    n, slots, half = 96, 6, 3  # bore vertices, slots, half a slot's width in bore steps
+    polar = lambda r, k: (round(r * math.cos(2 * math.pi * k / n), 12), round(r * math.sin(2 * math.pi * k / n), 12))
+    d.polyline([polar(10.0, k) for k in range(n)], closed=True)
+    d.polyline([polar(5.0, k) for k in range(n)], closed=True)
+    seeds = [(0.0, 0.0, 3, -1.0), (*polar(9.0, n // (2 * slots)), 1, -1.0)]
+    for s in range(slots):
+        k = s * n // slots
+        a, b = k - half, k + half
+        d.polyline([polar(5.0, a), polar(6.2, a), polar(7.5, a)] + [polar(7.5, j) for j in range(a + 1, b)] +
+                   [polar(7.5, b), polar(6.2, b), polar(5.0, b)])
+        seeds.append((*polar(6.5, k), 2, -1.0))
+    write_pslg(os.path.join(OUT, "stator_slots.poly"),
+               ["stator_slots: an annulus of iron (label 1) with six copper slots (label 2) open to the bore",
+                "(air, label 3) and closed by the bore's circle, whose sides meet it at T-junctions",
+                "written by scripts/make_region_inputs.py for mixquad"],
+               d.points, d.segments, [], seeds)
+
+
+def neighbours():
+    """Three countries sharing bent borders that meet at a triple point, one with a lake (a
+    hole point), turned 17 degrees off the axes."""
+    d = Drawing()
+    th = math.radians(17.0)
+    turn = lambda p: (round(p[0] * math.cos(th) - p[1] * math.sin(th), 12),
+                      round(p[0] * math.sin(th) + p[1] * math.cos(th), 12))
+    outline = [(0, 0), (4, 0), (8, 0), (8, 3), (8, 6), (4, 6), (0, 6), (0, 3)]
+    d.polyline([turn(p) for p in outline], closed=True)
+    # A border from the bottom to the top, bent, and one from the left side to its middle.
+    d.polyline([turn(p) for p in [(4, 0), (4.6, 1.2), (3.7, 2.1), (4.2, 3.0), (3.6, 4.4), (4, 6)]])
+    d.polyline([turn(p) for p in [(0, 3), (1.1, 3.4), (2.3, 2.7), (4.2, 3.0)]])
+    d.polyline([turn(p) for p in [(5.5, 2.5), (6.6, 2.2), (7.0, 3.6), (5.9, 4.1)]], closed=True)
+    seeds = [(*turn((1.0, 1.0)), 1, -1.0), (*turn((1.0, 5.0)), 2, -1.0), (*turn((6.0, 1.0)), 3, 0.05)]
+    write_pslg(os.path.join(OUT, "neighbours.poly"),
+               ["neighbours: three countries (labels 1, 2, 3; the third with a size bound) sharing bent borders",
+                "that meet at a T-junction inside and end on the outline at T-junctions; a lake (hole point)",
+                "in the third; turned 17 degrees off the axes",
+                "written by scripts/make_region_inputs.py for mixquad"],
+               d.points, d.segments, [turn((6.3, 3.1))], seeds)
+
+
 def main():
     shared = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "..", "..", "shared")
     os.makedirs(OUT, exist_ok=True)
@@ -118,6 +205,9 @@ def main():
     squares_in_square()
     lattice_inserts()
     rotor_bars(shared)
+    grid_3x3()
+    stator_slots()
+    neighbours()
 
 
 if __name__ == "__main__":

@@ -35,8 +35,8 @@ struct InputSegment {
 };
 
 // A closed loop (vertex indices in walking order, first vertex not repeated at the end), or an
-// open chain between two junctions, vertices where three or more segments meet (both ends
-// listed; they may be the same junction). The walking direction is the one found in the file
+// open chain between two junctions, vertices where three or more segments meet, or the end of
+// a constraint polyline (both ends listed; they may be the same junction). The walking direction is the one found in the file
 // (the first segment's direction); the geometry layer orients loops and chains.
 struct InputLoop {
   std::vector<std::uint32_t> vertices;
@@ -68,6 +68,13 @@ struct LoopLabel {
   std::string name;  // for messages: "feature 3, polygon 2"
 };
 
+// The points a --constraint file added to the domain: from `first` on, named by that file.
+struct ConstraintSource {
+  std::uint32_t first = 0;
+  std::string file;
+  int index_base = 1;
+};
+
 struct InputPolylines {
   std::string file;               // path as given, used in every message
   int index_base = 1;             // numbering used by the file, for messages (0 or 1)
@@ -79,7 +86,13 @@ struct InputPolylines {
   std::vector<int> hole_line;
   std::vector<RegionSeed> region_seeds;  // may be empty: every face gets label 0
   std::vector<LoopLabel> loop_labels;    // may be empty
+  std::vector<ConstraintSource> constraint_sources;  // in order of `first`; empty without constraints
   std::vector<InputLoop> loops;   // loops and chains, filled by assemble_loops()
+
+  // Whether point v came from a constraint file (where polylines may end anywhere).
+  bool is_constraint_point(std::uint32_t v) const {
+    return !constraint_sources.empty() && v >= constraint_sources.front().first;
+  }
 
   // "vertex N" as the file numbers it, or "feature 3, ring 1, point 5" for named rings.
   std::string vertex_name(std::uint32_t i) const;

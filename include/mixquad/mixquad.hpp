@@ -51,7 +51,9 @@ class Domain {
   std::size_t num_features() const;
   double area() const;
   std::vector<DomainRegion> regions() const;
-  std::size_t num_interfaces() const;  // loops with the domain on both sides
+  std::size_t num_interfaces() const;   // loops and chains between two regions
+  std::size_t num_constraints() const;  // chains with one region on both sides (--constraint)
+  bool has_junctions() const;           // whether some loops are chains between junctions
   const Geometry& geometry() const;  // internal use
 
  private:

@@ -100,6 +100,10 @@ struct Options {
   std::vector<BlockRefinement> blocks;    // -b FILE.reg
   std::vector<ShapeRefinement> regions;   // -r FILE LEVEL
   std::vector<ShapeRefinement> drawings;  // -w FILE LEVEL
+
+  // --constraint FILE: open polylines the mesh must follow (Domain reads them with the
+  // domain; add_constraints).
+  std::vector<InputPolylines> constraints;
   std::vector<SizePoint> size_points;     // --size-at X Y H
   double grading = 0.5;                   // --grading G
   double max_size = 0.0;                  // --max-size H: no quadrant wider (0: no bound)

@@ -32,12 +32,14 @@ void print_summary(const mixquad::cli::Request& request, const mixquad::Domain& 
   const mixquad::MeshStats& s = result.stats;
   const std::size_t cells = result.mesh.num_cells();
   std::printf("mixquad %s: %s\n", mixquad::version(), request.input.c_str());
-  std::printf("  domain    %zu loops, %zu vertices, %zu sharp features, area %.6g", domain.num_loops(),
-              domain.num_vertices(), domain.num_features(), domain.area());
+  std::printf("  domain    %zu %s, %zu vertices, %zu sharp features, area %.6g", domain.num_loops(),
+              domain.has_junctions() ? "loops and chains" : "loops", domain.num_vertices(),
+              domain.num_features(), domain.area());
   const std::vector<mixquad::DomainRegion> regions = domain.regions();
   const bool labelled = std::any_of(regions.begin(), regions.end(), [](const mixquad::DomainRegion& r) { return r.label != 0; });
   if (labelled || domain.num_interfaces() > 0)
     std::printf(", %zu regions (%zu interfaces)", regions.size(), domain.num_interfaces());
+  if (domain.num_constraints() > 0) std::printf(", %zu constraints", domain.num_constraints());
   std::printf("\n");
   std::printf("  quadtree  %zu leaves, deepest level %d\n", s.leaves, s.max_level);
   std::printf("  mesh      %zu nodes, %zu elements: %zu quads (%.1f %%), %zu triangles", result.mesh.num_nodes(), cells,
@@ -128,7 +130,7 @@ int run(const mixquad::cli::Request& request, mixquad::RunOutcome& outcome, mixq
     return kExitBadInput;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const mixquad::Domain domain = mixquad::Domain::from_file(request.input, request.options);
+  const mixquad::Domain domain = mixquad::Domain::from_file(request.input, mixquad::cli::load_domain_options(request));
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const std::string& w : domain.warnings()) std::cerr << w << "\n";
 

@@ -71,6 +71,9 @@ po::options_description describe_options() {
        "quadrants inside or crossing the closed polylines of FILE (.poly, .mdl) get LEVEL; repeatable")
       ("drawing,w", po::value<std::vector<std::string>>()->multitoken()->composing()->value_name("FILE LEVEL"),
        "quadrants the segments of FILE (.poly, open polylines allowed) meet get LEVEL; repeatable")
+      ("constraint", po::value<std::vector<std::string>>()->composing()->value_name("FILE"),
+       "the mesh follows the segments of FILE (.poly; open polylines inside the domain, ending inside it or on "
+       "its boundary: cracks, faults, sensor lines); repeatable")
       ("size-at", po::value<std::vector<std::string>>()->composing()->value_name("X,Y,H"),
        "size field: quadrants near (X,Y) at most H wide, growing with the distance (see --grading); repeatable")
       ("grading", po::value<double>()->value_name("G")->default_value(kDefaults.grading),
@@ -179,6 +182,7 @@ void parse_refinement(const po::variables_map& vm, Request& r) {
   if (vm.count("block")) r.block_file = vm["block"].as<std::string>();
   r.region_files = parse_leveled_files(vm, "region", "-r");
   r.drawing_files = parse_leveled_files(vm, "drawing", "-w");
+  if (vm.count("constraint")) r.constraint_files = vm["constraint"].as<std::vector<std::string>>();
   r.options.size_points = parse_size_points(vm);
   r.options.grading = vm["grading"].as<double>();
   if (!(r.options.grading >= 0) || !std::isfinite(r.options.grading)) throw UsageError{"--grading must be 0 or more"};
@@ -262,6 +266,12 @@ Request parse_command_line(int argc, const char* const* argv) {
 
 bool is_long_option(const std::string& name) {
   return describe_options().find_nothrow(name, /*approx=*/false) != nullptr;
+}
+
+Options load_domain_options(const Request& request) {
+  Options options = request.options;
+  for (const std::string& path : request.constraint_files) options.constraints.push_back(read_input(path));
+  return options;
 }
 
 Options load_meshing_options(const Request& request) {

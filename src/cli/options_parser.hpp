@@ -31,6 +31,7 @@ struct Request {
   std::string block_file;   // -b
   std::vector<LeveledFile> region_files;   // -r
   std::vector<LeveledFile> drawing_files;  // -w
+  std::vector<std::string> constraint_files;  // --constraint
   std::string oct_file;     // -c
   std::string list_file;    // -l
   bool show_help = false;
@@ -47,6 +48,10 @@ Request parse_command_line(int argc, const char* const* argv);
 
 // Whether NAME (without its dashes) is one of the long options, e.g. "surface", "no-smooth".
 bool is_long_option(const std::string& name);
+
+// The request's options with the constraint files it names (--constraint) read in, for the
+// Domain; their errors are InputErrors naming the file.
+Options load_domain_options(const Request& request);
 
 // The request's meshing options with the refinement files it names (-b, -r, -w, -c, -l) read
 // in; their errors are InputErrors naming the file.

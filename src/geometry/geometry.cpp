@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "mixquad/io.hpp"
 
@@ -109,6 +110,78 @@ std::unique_ptr<RefinementShape> make_region_shape(const InputPolylines& loops, 
   InputPolylines region = loops;
   if (region.loops.empty()) assemble_loops(region);
   return std::make_unique<RegionShape>(make_geometry(region, kernel, FeatureAngles{}));
+}
+
+namespace {
+
+// Whether p lies strictly inside segment ab (exactly, on the input doubles).
+bool strictly_inside_segment(const Point2& p, const Point2& a, const Point2& b) {
+  if ((p.x == a.x && p.y == a.y) || (p.x == b.x && p.y == b.y)) return false;
+  if (p.x < std::min(a.x, b.x) || p.x > std::max(a.x, b.x) || p.y < std::min(a.y, b.y) || p.y > std::max(a.y, b.y))
+    return false;
+  return exact_orientation(a, b, p) == 0;
+}
+
+// Splits the segments [first, last) of `input` at every listed point lying strictly inside one
+// (both parts are looked at again, so a segment may take several points).
+void split_segments_at(InputPolylines& input, std::size_t first, std::size_t last,
+                       const std::vector<std::uint32_t>& points) {
+  std::vector<std::size_t> work;
+  for (std::size_t s = first; s < last; ++s) work.push_back(s);
+  while (!work.empty()) {
+    const std::size_t s = work.back();
+    work.pop_back();
+    for (const std::uint32_t v : points) {
+      InputSegment& seg = input.segments[s];
+      if (!strictly_inside_segment(input.points[v], input.points[seg.a], input.points[seg.b])) continue;
+      const InputSegment rest{v, seg.b, seg.line};
+      seg.b = v;
+      input.segments.push_back(rest);
+      work.push_back(s);
+      work.push_back(input.segments.size() - 1);
+      break;
+    }
+  }
+}
+
+}  // namespace
+
+void add_constraints(InputPolylines& domain, const std::vector<InputPolylines>& constraints) {
+  const std::size_t domain_segments = domain.segments.size();
+  std::vector<std::uint32_t> domain_points(domain.points.size());
+  std::iota(domain_points.begin(), domain_points.end(), 0u);
+  std::vector<std::uint32_t> added_points;
+  const std::size_t first_added_segment = domain.segments.size();
+  for (const InputPolylines& c : constraints) {
+    if (c.segments.empty()) throw InputError(c.file, 0, "the constraint file has no segments");
+    domain.constraint_sources.push_back(
+        ConstraintSource{static_cast<std::uint32_t>(domain.points.size()), c.file, c.index_base});
+    std::vector<std::uint32_t> index(c.points.size());
+    for (std::uint32_t v = 0; v < c.points.size(); ++v) {
+      const Point2& p = c.points[v];
+      const auto same = std::find_if(domain_points.begin(), domain_points.end(), [&](std::uint32_t d) {
+        return domain.points[d].x == p.x && domain.points[d].y == p.y;
+      });
+      if (same != domain_points.end()) {
+        index[v] = *same;
+        continue;
+      }
+      index[v] = static_cast<std::uint32_t>(domain.points.size());
+      added_points.push_back(index[v]);
+      domain.points.push_back(p);
+      domain.point_line.push_back(v < c.point_line.size() ? c.point_line[v] : 0);
+    }
+    for (const InputSegment& s : c.segments) {
+      if (s.a >= c.points.size() || s.b >= c.points.size())
+        throw InputError(c.file, s.line, "segment uses a vertex that does not exist");
+      if (c.points[s.a].x == c.points[s.b].x && c.points[s.a].y == c.points[s.b].y)
+        throw InputError(c.file, s.line, "segment has zero length");
+      domain.segments.push_back(InputSegment{index[s.a], index[s.b], s.line});
+    }
+  }
+  const std::size_t constraint_segments = domain.segments.size();
+  split_segments_at(domain, 0, domain_segments, added_points);
+  split_segments_at(domain, first_added_segment, constraint_segments, domain_points);
 }
 
 std::unique_ptr<RefinementShape> make_drawing_shape(const InputPolylines& drawing, Kernel kernel) {

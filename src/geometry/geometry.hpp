@@ -184,6 +184,13 @@ std::unique_ptr<RefinementShape> make_drawing_shape_fast(const std::vector<std::
 std::unique_ptr<RefinementShape> make_drawing_shape_epick(const std::vector<std::array<Point2, 2>>& segments);
 std::unique_ptr<RefinementShape> make_drawing_shape_epeck(const std::vector<std::array<Point2, 2>>& segments);
 
+// Adds the constraints' segments to the domain's (before assemble_loops): open polylines the
+// mesh must follow, inside a region (one region on both sides) or ending on its boundary. A
+// constraint vertex at a domain vertex's coordinates is that vertex, and one lying exactly on a
+// domain segment splits it (a T-junction); so does a domain vertex on a constraint segment.
+// InputError (naming the constraint file) for a segment with a missing vertex or zero length.
+void add_constraints(InputPolylines& domain, const std::vector<InputPolylines>& constraints);
+
 // Validates the input (self-intersection, crossing or touching loops, hole points, region
 // seeds, empty domain; InputError on failure), orients the loops, labels the regions, detects
 // features and builds the queries.

@@ -20,6 +20,13 @@ InputError::InputError(const std::string& file, int line, const std::string& mes
       message_(message) {}
 
 std::string InputPolylines::vertex_name(std::uint32_t i) const {
+  if (is_constraint_point(i)) {
+    const auto after = std::upper_bound(constraint_sources.begin(), constraint_sources.end(), i,
+                                        [](std::uint32_t v, const ConstraintSource& c) { return v < c.first; });
+    const ConstraintSource& source = *(after - 1);
+    return "vertex " + std::to_string(std::uint64_t{i} - source.first + static_cast<std::uint64_t>(source.index_base)) +
+           " of " + source.file;
+  }
   if (!rings.empty()) {
     const auto after = std::upper_bound(rings.begin(), rings.end(), i,
                                         [](std::uint32_t v, const NamedRing& r) { return v < r.first; });
@@ -35,7 +42,7 @@ std::string InputPolylines::vertex_name(std::uint32_t i) const {
 }
 
 std::string InputPolylines::vertex_pair_name(std::uint32_t a, std::uint32_t b) const {
-  if (!rings.empty()) return vertex_name(a) + " and " + vertex_name(b);
+  if (!rings.empty() || is_constraint_point(a) || is_constraint_point(b)) return vertex_name(a) + " and " + vertex_name(b);
   const auto base = static_cast<std::uint32_t>(index_base);
   return "vertices " + std::to_string(static_cast<std::uint32_t>(a + base)) + " and " +
          std::to_string(static_cast<std::uint32_t>(b + base));

@@ -166,12 +166,12 @@ void check_coincident_vertices(const InputPolylines& input, const Incidence& inc
 
 // Every used vertex has two segments, or is a junction of more (where the chains between
 // junctions meet: interfaces between regions, which the geometry layer judges). An end of an
-// open polyline bounds nothing.
+// open polyline bounds nothing, but for a constraint's.
 void check_degrees(const InputPolylines& input, const Incidence& inc) {
   std::uint32_t first_end = kNone;
   std::size_t ends = 0;
   for (std::uint32_t v = 0; v < input.points.size(); ++v)
-    if (inc.degree(v) == 1 && ends++ == 0) first_end = v;
+    if (inc.degree(v) == 1 && !input.is_constraint_point(v) && ends++ == 0) first_end = v;
   if (ends > 0) {
     fail(input, point_line(input, first_end),
          input.vertex_name(first_end) + " is an open polyline end: segments must form closed loops (" +
@@ -202,14 +202,14 @@ InputLoop walk_chain(const InputPolylines& input, const Incidence& inc, std::vec
   return chain;
 }
 
-// Chains between junctions first (from each junction, in vertex order), then the loops with
-// no junction; scanning segments in file order makes each loop start at its lowest-index
-// segment.
+// Chains between junctions and constraint ends first (from each, in vertex order), then the
+// loops with no junction; scanning segments in file order makes each loop start at its
+// lowest-index segment.
 void walk_loops(InputPolylines& input, const Incidence& inc) {
   const auto& segs = input.segments;
   std::vector<bool> visited(segs.size(), false);
   for (std::uint32_t v = 0; v < input.points.size(); ++v) {
-    if (inc.degree(v) <= 2) continue;
+    if (inc.degree(v) == 0 || inc.degree(v) == 2) continue;
     for (std::uint32_t k = inc.offset[v]; k < inc.offset[v + 1]; ++k)
       if (!visited[inc.segment[k]]) input.loops.push_back(walk_chain(input, inc, visited, inc.segment[k], v));
   }

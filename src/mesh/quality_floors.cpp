@@ -55,7 +55,7 @@ std::vector<SmallInputAngle> small_input_angles(const Boundary& b) {
     std::size_t j = i;
     while (j < junction_neighbours.size() && junction_neighbours[j].first == junction_neighbours[i].first) ++j;
     const Point2 o = b.points[junction_neighbours[i].first];
-    for (std::size_t k = i; k < j; ++k) {
+    for (std::size_t k = i; k < j && j - i > 1; ++k) {  // a constraint's free end has no angle
       const Point2& n = junction_neighbours[k].second;
       const Point2& p = junction_neighbours[k + 1 < j ? k + 1 : i].second;
       const double angle = turn_deg(o, n, p);

@@ -20,6 +20,10 @@ Domain Domain::from_file(const std::string& path, const Options& options) {
 }
 
 Domain Domain::from_polylines(InputPolylines input, const Options& options) {
+  if (!options.constraints.empty()) {
+    add_constraints(input, options.constraints);
+    input.loops.clear();
+  }
   if (input.loops.empty()) assemble_loops(input);
   auto impl = std::make_unique<Impl>();
   impl->geometry = make_geometry(input, options.kernel, options.features);
@@ -42,7 +46,16 @@ std::vector<DomainRegion> Domain::regions() const {
 
 std::size_t Domain::num_interfaces() const {
   const Boundary& b = impl_->geometry->boundary();
-  return b.num_loops() - b.num_outer_loops();
+  return b.num_loops() - b.num_outer_loops() - num_constraints();
+}
+
+bool Domain::has_junctions() const { return impl_->geometry->boundary().has_junctions(); }
+
+std::size_t Domain::num_constraints() const {
+  const Boundary& b = impl_->geometry->boundary();
+  std::size_t n = 0;
+  for (std::uint32_t l = 0; l < b.num_loops(); ++l) n += b.is_constraint(l);
+  return n;
 }
 
 std::size_t Domain::num_features() const {

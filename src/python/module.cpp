@@ -243,8 +243,9 @@ PyMesh run(const mixquad::cli::Request& request, const mixquad::InputPolylines* 
   std::vector<std::string> warnings;
   try {
     py::gil_scoped_release unlocked;
-    mixquad::Domain domain = loops ? mixquad::Domain::from_polylines(*loops, request.options)
-                                   : mixquad::Domain::from_file(request.input, request.options);
+    const mixquad::Options domain_options = mixquad::cli::load_domain_options(request);
+    mixquad::Domain domain = loops ? mixquad::Domain::from_polylines(*loops, domain_options)
+                                   : mixquad::Domain::from_file(request.input, domain_options);
     warnings = domain.warnings();
     mixquad::MeshResult result = mixquad::generate_mesh(domain, mixquad::cli::load_meshing_options(request));
     for (const std::string& w : result.stats.warnings) warnings.push_back("mixquad: warning: " + request.input + ": " + w);

@@ -93,6 +93,8 @@ struct InputPolylines {
   bool is_constraint_point(std::uint32_t v) const {
     return !constraint_sources.empty() && v >= constraint_sources.front().first;
   }
+  // The file point v came from: a constraint file or `file`.
+  const std::string& constraint_file(std::uint32_t v) const;
 
   // "vertex N" as the file numbers it, or "feature 3, ring 1, point 5" for named rings.
   std::string vertex_name(std::uint32_t i) const;

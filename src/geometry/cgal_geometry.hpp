@@ -89,6 +89,8 @@ class CgalGeometry final : public Geometry {
   bool on_boundary(const Point_2& p) const;
   int segment_file_number(const InputPolylines& input, std::uint32_t s) const;
   int segment_line(const InputPolylines& input, std::uint32_t s) const;
+  // Whether working segment s came from a --constraint file (an end of it did).
+  bool is_constraint_edge(const InputPolylines& input, std::uint32_t s) const;
   // "segments 3 and 7", or for named rings "the edges from <vertex> and <vertex>".
   std::string segment_pair_name(const InputPolylines& input, std::uint32_t s, std::uint32_t t) const;
 
@@ -165,6 +167,11 @@ std::string CgalGeometry<K>::segment_pair_name(const InputPolylines& input, std:
 }
 
 template <class K>
+bool CgalGeometry<K>::is_constraint_edge(const InputPolylines& input, std::uint32_t s) const {
+  return input.is_constraint_point(input_vertex_[s]) || input.is_constraint_point(input_vertex_[next_[s]]);
+}
+
+template <class K>
 int CgalGeometry<K>::segment_line(const InputPolylines& input, std::uint32_t s) const {
   const int n = segment_file_number(input, s) - input.index_base;
   return n >= 0 && n < static_cast<int>(input.segments.size()) ? input.segments[n].line : 0;
@@ -204,7 +211,17 @@ void CgalGeometry<K>::check_intersections(const InputPolylines& input) const {
       if (!bad) continue;
       std::ostringstream msg;
       const std::uint32_t ls = loop_of_[s], lt = loop_of_[t];
-      if (ls == lt) {
+      const bool chains = next_[loop_offset_[ls + 1] - 1] == kChainEnd || next_[loop_offset_[lt + 1] - 1] == kChainEnd;
+      if (chains) {
+        // Chains have no loop to name, and a constraint's edges are in a file of their own.
+        msg << "the edges from " << input.vertex_pair_name(input_vertex_[s], input_vertex_[t]) << " cross or touch";
+        const std::uint32_t in_constraint = is_constraint_edge(input, s) ? s : is_constraint_edge(input, t) ? t : kChainEnd;
+        if (in_constraint != kChainEnd) {
+          const std::uint32_t v = input.is_constraint_point(input_vertex_[in_constraint]) ? input_vertex_[in_constraint]
+                                                                                         : input_vertex_[next_[in_constraint]];
+          throw InputError(input.constraint_file(v), segment_line(input, in_constraint), msg.str());
+        }
+      } else if (ls == lt) {
         msg << "the loop through " << input.vertex_name(input_vertex_[loop_offset_[ls]]) << " ("
             << loop_offset_[ls + 1] - loop_offset_[ls] << " vertices) intersects itself: "
             << segment_pair_name(input, s, t) << " meet";

@@ -63,6 +63,8 @@ std::uint32_t constraint_along(const Geometry& g, const Point2& p, const Point2&
                           std::max(p.y, q.y) + tolerance},
                       near);
   const Point2 mid{0.5 * (p.x + q.x), 0.5 * (p.y + q.y)};
+  // The midpoint rounds by up to half an ulp in each coordinate.
+  const double mid_tolerance = tolerance + b.coordinate_ulp();
   for (const std::uint32_t s : near) {
     const std::uint32_t chain = b.loop[s];
     if (!b.is_constraint(chain)) continue;
@@ -71,7 +73,7 @@ std::uint32_t constraint_along(const Geometry& g, const Point2& p, const Point2&
       if (b.loop[t] != chain) continue;
       const Point2 &a = b.points[t], &c = b.points[b.next[t]];
       const Point2* points[3] = {&p, &q, &mid};
-      for (int k = 0; k < 3; ++k) on[k] = on[k] || distance_to_segment(*points[k], a, c) <= tolerance;
+      for (int k = 0; k < 3; ++k) on[k] = on[k] || distance_to_segment(*points[k], a, c) <= (k == 2 ? mid_tolerance : tolerance);
     }
     if (on[0] && on[1] && on[2]) return chain;
   }

@@ -157,8 +157,8 @@ class Geometry {
 };
 
 // The constraint (a chain with one region on both sides) that the edge pq lies along: p, q and
-// their midpoint within `tolerance` of it (on one segment, or across a vertex); kChainEnd for
-// none. `near` is scratch storage.
+// their midpoint within `tolerance` of it (the midpoint an ulp more, for its rounding), on one
+// segment or across a vertex; kChainEnd for none. `near` is scratch storage.
 std::uint32_t constraint_along(const Geometry& g, const Point2& p, const Point2& q, double tolerance,
                                std::vector<std::uint32_t>& near);
 

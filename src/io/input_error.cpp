@@ -19,11 +19,23 @@ InputError::InputError(const std::string& file, int line, const std::string& mes
       line_(line),
       message_(message) {}
 
+namespace {
+
+const ConstraintSource& source_of(const std::vector<ConstraintSource>& sources, std::uint32_t i) {
+  const auto after = std::upper_bound(sources.begin(), sources.end(), i,
+                                      [](std::uint32_t v, const ConstraintSource& c) { return v < c.first; });
+  return *(after - 1);
+}
+
+}  // namespace
+
+const std::string& InputPolylines::constraint_file(std::uint32_t v) const {
+  return is_constraint_point(v) ? source_of(constraint_sources, v).file : file;
+}
+
 std::string InputPolylines::vertex_name(std::uint32_t i) const {
   if (is_constraint_point(i)) {
-    const auto after = std::upper_bound(constraint_sources.begin(), constraint_sources.end(), i,
-                                        [](std::uint32_t v, const ConstraintSource& c) { return v < c.first; });
-    const ConstraintSource& source = *(after - 1);
+    const ConstraintSource& source = source_of(constraint_sources, i);
     return "vertex " + std::to_string(std::uint64_t{i} - source.first + static_cast<std::uint64_t>(source.index_base)) +
            " of " + source.file;
   }

@@ -313,18 +313,22 @@ def lattice_regions(rng):
 
 
 class Pslg:
-    """Points, segments (index pairs) that may meet at junctions, and hole points."""
+    """Points, segments (index pairs) that may meet at junctions, hole points, and the open
+    polylines (lists of (x, y)) given with --constraint."""
 
-    def __init__(self, points, segments, holes=()):
+    def __init__(self, points, segments, holes=(), constraints=()):
         self.points, self.segments, self.holes = points, segments, list(holes)
+        self.constraints = list(constraints)
 
     def smallest_angle(self):
-        """The smallest angle between neighbouring segments around any vertex."""
+        """The smallest angle between neighbouring segments (constraints' too) around any
+        vertex."""
         around = {}
-        for a, b in self.segments:
-            for v, w in ((a, b), (b, a)):
-                (x, y), (x1, y1) = self.points[v], self.points[w]
-                around.setdefault(v, []).append(math.atan2(y1 - y, x1 - x))
+        pairs = [(self.points[a], self.points[b]) for a, b in self.segments]
+        pairs += [pq for line in self.constraints for pq in zip(line, line[1:])]
+        for p, q in pairs:
+            for (x, y), (x1, y1) in ((p, q), (q, p)):
+                around.setdefault((x, y), []).append(math.atan2(y1 - y, x1 - x))
         best = 180.0
         for angles in around.values():
             angles.sort()
@@ -407,6 +411,41 @@ def junction_regions(rng):
     moved_seeds = [(x, y, label) for (x, y), (_, _, label) in zip(moved[1], seeds)]
     note = f"{m} x {n} grid, {len(faces)} faces, jitter {jitter}, bend {bend}, {len(holes)} holes " + note
     return Pslg(moved[0], segments, moved[2]), note, moved_seeds
+
+
+def constraint_lines(rng):
+    """A star-shaped polygon (radius 0.85..1 of its own) with up to five constraint polylines
+    in sectors of their own: some start at a vertex of the outline (merged with it), others
+    float inside; each runs inwards, bending, and ends inside. Returns (Pslg, note)."""
+    n = rng.randint(6, 200)
+    outline = []
+    for k in range(n):
+        r = rng.uniform(0.85, 1.0)
+        a = 2 * math.pi * k / n
+        outline.append((r * math.cos(a), r * math.sin(a)))
+    # The star holds the disc of radius 0.85 cos(pi / n) >= 0.73, and each polyline keeps to a
+    # wedge of its own at most 90 degrees wide, radius and angle both monotone along it: no
+    # polyline meets another, itself or the outline (but at the vertex it may start from, on
+    # whose ray it goes in).
+    lines = []
+    count = rng.randint(1, 5)
+    for c in range(count):
+        lo = 2 * math.pi * c / count
+        hi = lo + min(0.8 * 2 * math.pi / count, math.pi / 2)
+        steps = rng.randint(1, 5)
+        radii = sorted((rng.uniform(0.05, 0.7) for _ in range(steps + 1)), reverse=True)
+        angles = sorted(rng.uniform(lo, hi) for _ in range(steps + 1))
+        k = math.ceil(lo * n / (2 * math.pi))
+        if rng.random() < 0.5 and 2 * math.pi * k / n < hi:
+            angles = [2 * math.pi * k / n] + [max(a, 2 * math.pi * k / n) for a in angles[1:]]
+            line = [outline[k]]  # from a vertex of the outline, in along its ray
+        else:
+            line = []
+        line += [(r * math.cos(a), r * math.sin(a)) for r, a in zip(radii, angles)]
+        lines.append(line)
+    moved, note = similarity([outline] + lines, rng, scale_exp=(-6, 6))
+    pslg = Pslg(moved[0], [(k, (k + 1) % n) for k in range(n)], constraints=moved[1:])
+    return pslg, f"star n={n} with {count} constraint polylines " + note
 
 
 def font_files():
@@ -506,7 +545,21 @@ FAMILIES = {
     "nested_regions": nested_regions,
     "lattice_regions": lattice_regions,
     "junction_regions": junction_regions,
+    "constraint_lines": constraint_lines,
 }
+
+
+def write_constraints(path, pslg):
+    """The Pslg's constraint polylines as a .poly file for --constraint."""
+    points = [p for line in pslg.constraints for p in line]
+    segments, first = [], 0
+    for line in pslg.constraints:
+        segments += [(first + i, first + i + 1) for i in range(len(line) - 1)]
+        first += len(line)
+    lines = [f"{len(points)} 2 0 0"] + [f"{k + 1} {x!r} {y!r}" for k, (x, y) in enumerate(points)]
+    lines += [f"{len(segments)} 0"] + [f"{k + 1} {a + 1} {b + 1}" for k, (a, b) in enumerate(segments)]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
 
 
 def write_poly(path, loops, note, seeds=()):

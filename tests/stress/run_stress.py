@@ -78,12 +78,53 @@ def meshcheck_report(vtk, poly, by_face, tmp, timeout):
     return merged
 
 
+def constraint_problems(vtk, constraints):
+    """meshcheck.py knows no constraints: here, each constraint polyline must be covered end to
+    end by mesh edges lying along it (both nodes and the midpoint within 1e-9 of the shape's
+    size, or an ulp, of the polyline; its vertices that are not sharp need not be nodes)."""
+    import meshio
+    import numpy as np
+    mesh = meshio.read(vtk)
+    xy = mesh.points[:, :2]
+    edges = set()
+    for block in mesh.cells:
+        for cell in block.data:
+            for a, b in zip(cell, np.roll(cell, -1)):
+                edges.add((min(a, b), max(a, b)))
+    edges = np.array(sorted(edges))
+    tolerance = max(1e-9 * float(np.ptp(xy, axis=0).max()), 2 * float(np.spacing(np.abs(xy).max())))
+
+    def distance(points, line):
+        best = np.full(len(points), np.inf)
+        for p, q in zip(line, line[1:]):
+            p, q = np.array(p), np.array(q)
+            d = q - p
+            t = np.clip(((points - p) @ d) / (d @ d), 0.0, 1.0)
+            best = np.minimum(best, np.hypot(*(points - (p + t[:, None] * d)).T))
+        return best
+
+    problems = []
+    for line in constraints:
+        on = distance(xy, line) <= tolerance
+        along = edges[on[edges[:, 0]] & on[edges[:, 1]]]
+        along = along[distance(0.5 * (xy[along[:, 0]] + xy[along[:, 1]]), line) <= tolerance]
+        covered = float(np.hypot(*(xy[along[:, 0]] - xy[along[:, 1]]).T).sum())
+        length = sum(float(np.hypot(q[0] - p[0], q[1] - p[1])) for p, q in zip(line, line[1:]))
+        if abs(covered - length) > 1e-6 * length:
+            problems.append(f"constraint from {line[0]} covered {covered:.6g} of {length:.6g}")
+    return problems[:3]
+
+
 def judge(binary, case_id, family, loops, note, seeds, opts, args):
     with tempfile.TemporaryDirectory() as tmp:
         poly = os.path.join(tmp, f"{case_id}.poly")
         families.write_poly(poly, loops, note, seeds)
         base = os.path.join(tmp, "out")
         cmd = [binary, "-p", poly, *opts.split(), "-u", base, "-v", "--quiet", "--no-oct"]
+        constraints = isinstance(loops, families.Pslg) and loops.constraints
+        if constraints:
+            families.write_constraints(os.path.join(tmp, f"{case_id}_constraints.poly"), loops)
+            cmd += ["--constraint", os.path.join(tmp, f"{case_id}_constraints.poly")]
         start = time.monotonic()
         try:
             r = subprocess.run(cmd, capture_output=True, text=True, timeout=args.timeout)
@@ -103,6 +144,8 @@ def judge(binary, case_id, family, loops, note, seeds, opts, args):
         except Exception as e:  # a checker that cannot judge is a failure to look at
             return keep(poly, case_id, family, opts, f"meshcheck failed: {e}", seconds, args)
         problems = [k for k, v in rep["criteria"].items() if not v]
+        if constraints:
+            problems += constraint_problems(base + ".vtk", loops.constraints)
         floors = []
         q = rep["quality"]
         floor = min(15.0, smallest_angle(loops) / 2.0)
@@ -123,6 +166,9 @@ def keep(poly, case_id, family, opts, problem, seconds, args):
         os.makedirs(args.keep, exist_ok=True)
         kept = os.path.join(args.keep, f"{case_id}.poly")
         shutil.copy(poly, kept)
+        constraints = os.path.join(os.path.dirname(poly), f"{case_id}_constraints.poly")
+        if os.path.exists(constraints):
+            shutil.copy(constraints, args.keep)
     return {"family": family, "status": "fail", "seconds": seconds, "message": problem, "opts": opts, "kept": kept}
 
 

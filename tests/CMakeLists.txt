@@ -14,6 +14,7 @@ add_executable(mixquad_tests
   boundary/test_guarantee_matrix.cpp
   boundary/test_band_parts.cpp
   boundary/test_regions.cpp
+  boundary/test_junctions.cpp
   refine/test_refinement_modes.cpp
   property/test_random_domains.cpp
   robustness/test_robustness.cpp

@@ -13,6 +13,8 @@
 #    (one cell reversed before the check) the run exits 1 with one line naming the failed
 #    properties, writes no mesh, quadtree or picture, and --report-json records the findings;
 #    --no-check writes the broken mesh, and a normal run reports "status": "ok".
+# 4. Regions and constraints: lonso's labels and areas in --report-json; the plate's
+#    constraints meshed and checked, a constraint leaving the domain refused naming its file.
 # Prints "N passed, M failed"; exits non-zero on any failure.
 set -u
 src=${1:?usage: end_to_end.sh SOURCE_DIR}
@@ -106,6 +108,21 @@ labels = [g['label'] for g in r['regions']]
 areas = {g['label']: g['quality']['area'] for g in r['regions']}
 assert labels == [1, 2] and abs(areas[2] - 2.5) < 1e-12 and abs(areas[1] - 5.5) < 1e-12, r['regions']" "$tmp/lonso.json"; then
   fail "--report-json regions" "$(grep -o '"regions".*' "$tmp/lonso.json" | head -c 300)"
+else passed=$((passed + 1)); fi
+# Constraints: the plate's cracks and sensor line are meshed and checked; a constraint leaving
+# the domain exits 2 with one line naming the constraint file, and writes nothing.
+plate="$src/data/constraints/plate.poly"
+if ! "$bin" -p "$plate" --constraint "$src/data/constraints/plate_cracks.poly" -s 4 -u "$tmp/plate" --check >"$tmp/stdout" 2>"$tmp/stderr"; then
+  fail "--constraint" "plate_cracks.poly: $(head -c 300 "$tmp/stderr")"
+elif ! grep -q "3 constraints" "$tmp/stdout"; then
+  fail "--constraint" "the summary does not count 3 constraints: $(grep domain "$tmp/stdout")"
+else passed=$((passed + 1)); fi
+rm -f "$tmp"/plate_bad.*
+"$bin" -p "$plate" --constraint "$src/data/constraints/bad_constraint_leaves_the_domain.poly" -s 4 -u "$tmp/plate_bad" >/dev/null 2>"$tmp/stderr"
+rc=$?
+if [ $rc -ne 2 ] || [ "$(wc -l <"$tmp/stderr")" -ne 1 ] || ! grep -q "bad_constraint_leaves_the_domain.poly:7: " "$tmp/stderr" ||
+   ls "$tmp"/plate_bad.* >/dev/null 2>&1; then
+  fail "--constraint bad" "exit $rc: $(head -c 300 "$tmp/stderr")"
 else passed=$((passed + 1)); fi
 [ $have_checker -eq 1 ] || echo "note: meshcheck.py not run (needs /usr/bin/python3 with numpy and ../shared)"
 echo "end_to_end: $passed passed, $failed failed"

@@ -106,6 +106,19 @@ def test_regions_carry_their_labels_and_areas(tmp_path):
     assert np.array_equal(np.sort(np.concatenate(cli.cell_data["region"]).ravel()), np.sort(labels))
 
 
+def test_constraints_are_followed_and_bad_ones_refused_like_the_cli(tmp_path):
+    plate, cracks = DATA / "constraints" / "plate.poly", DATA / "constraints" / "plate_cracks.poly"
+    m = mixquad.mesh(plate, surface=4, constraint=str(cracks))
+    cli = cli_mesh(tmp_path, plate, "-s", "4", "--constraint", str(cracks))
+    assert np.array_equal(m.points, cli.points[:, :2])
+    # The floating sensor line's ends are nodes, and so is the crack's vertex on the side.
+    for end in [(0.8, 4.9), (5.6, 5.1), (3.0, 0.0)]:
+        assert np.any(np.all(m.points == end, axis=1)), end
+    bad = DATA / "constraints" / "bad_constraint_leaves_the_domain.poly"
+    with pytest.raises(ValueError, match="bad_constraint_leaves_the_domain.poly:7: the edges from"):
+        mixquad.mesh(plate, constraint=str(bad))
+
+
 def test_region_seeds_for_loops_given_as_arrays():
     outer = np.array([(0, 0), (3, 0), (3, 3), (0, 3)], float)
     inner = np.array([(1, 1), (2.2, 1), (2.2, 2.1), (1, 2.1)], float)

@@ -19,7 +19,8 @@
 - stator_slots.poly: an annulus with six slots open to the bore and closed by its circle
   (T-junctions); iron, copper and air labelled.
 - neighbours.poly: three countries sharing bent borders that meet at a triple point, a lake
-  in one (a hole point), turned off the axes.
+  in one (a hole point), turned off the axes; neighbours.geojson, the same countries as
+  GeoJSON polygons sharing their borders.
 
 Shapely finds a point inside the rotor's iron; every other seed is placed by construction.
 """
@@ -31,7 +32,7 @@ import shapely.geometry
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "tests", "regions"))
-from check_regions import read_poly  # noqa: E402  (the one .poly reader of the region tools)
+from check_regions import labelled_faces, read_poly, read_pslg  # noqa: E402  (the region tools' .poly readers)
 OUT = os.path.join(HERE, "..", "data", "regions")
 
 
@@ -198,6 +199,20 @@ def neighbours():
                d.points, d.segments, [turn((6.3, 3.1))], seeds)
 
 
+def neighbours_geojson():
+    """neighbours.poly's countries as GeoJSON polygons sharing their borders (the faces, by
+    shapely, each with its seed's label; the lake an interior ring)."""
+    import json
+    features = []
+    for face, label in labelled_faces(*read_pslg(os.path.join(OUT, "neighbours.poly"))):
+        rings = [list(face.exterior.coords)] + [list(r.coords) for r in face.interiors]
+        features.append({"type": "Feature", "properties": {"region": label},
+                         "geometry": {"type": "Polygon", "coordinates": [[list(p) for p in r] for r in rings]}})
+    with open(os.path.join(OUT, "neighbours.geojson"), "w") as f:
+        json.dump({"type": "FeatureCollection", "features": features}, f, indent=1)
+        f.write("\n")
+
+
 def main():
     shared = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "..", "..", "shared")
     os.makedirs(OUT, exist_ok=True)
@@ -208,6 +223,7 @@ def main():
     grid_3x3()
     stator_slots()
     neighbours()
+    neighbours_geojson()
 
 
 if __name__ == "__main__":

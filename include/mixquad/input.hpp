@@ -45,10 +45,12 @@ struct InputLoop {
 };
 
 // Formats without vertex numbers (GeoJSON, WKT) name vertices by their ring: the vertices
-// first .. (the next ring's first - 1) are the points of the ring called `name`.
+// first .. (the next ring's first - 1) are the points `number`, `number` + 1, ... of the ring
+// called `name` (a ring's points another ring has already given are not repeated).
 struct NamedRing {
   std::uint32_t first = 0;
   std::string name;  // "feature 3, polygon 2, ring 1"
+  std::uint32_t number = 1;
 };
 
 // A region seed (Triangle's regional attribute): the face of the domain holding `point` gets
@@ -60,12 +62,15 @@ struct RegionSeed {
   int line = 0;  // source line, 0 if unknown
 };
 
-// A region named by the loop around it (GeoJSON and WKT polygons): the face directly inside
-// the loop through `vertex` is domain, with `label`.
+// A region named by the ring around it (GeoJSON and WKT polygons): the face directly inside
+// the loop through `vertex` is domain, with `label`. Where rings share borders, the face is
+// the one beside the ring's edge from `vertex` to `next`: on its left when `inside_left`.
 struct LoopLabel {
   std::uint32_t vertex = 0;
   std::int32_t label = 0;
   std::string name;  // for messages: "feature 3, polygon 2"
+  std::uint32_t next = 0;
+  bool inside_left = true;
 };
 
 // The points a --constraint file added to the domain: from `first` on, named by that file.

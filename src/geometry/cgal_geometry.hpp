@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <type_traits>
 #include <utility>
@@ -68,6 +69,7 @@ class CgalGeometry final : public Geometry {
                       const std::vector<char>& included, const FeatureAngles& features);
   // The same for an input with junctions: faces from the chains' plane graph.
   void build_chain_boundary(const InputPolylines& input, const FeatureAngles& features);
+  std::vector<int> named_faces(const InputPolylines& input, const ChainFaces<K>& faces) const;
   // Features and extent of the oriented boundary b (next and loops set).
   static void mark_features(Boundary& b, const FeatureAngles& features);
   // Appends working loop or chain k to b (pts: its points on the kernel), reversed or not.
@@ -434,6 +436,28 @@ void CgalGeometry<K>::append_loop(const InputPolylines& input, std::uint32_t k, 
   b.loop_offset.push_back(static_cast<std::uint32_t>(b.points.size()));
 }
 
+// Per loop label, the face inside its ring: beside the ring's edge from `vertex` to `next`, on
+// the side `inside_left` says (kUnbounded where no chain holds that edge).
+template <class K>
+std::vector<int> CgalGeometry<K>::named_faces(const InputPolylines& input, const ChainFaces<K>& faces) const {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> chain_of_edge;  // directed, input vertices
+  for (std::uint32_t s = 0; s < pts_.size(); ++s)
+    if (next_[s] != kChainEnd) chain_of_edge[{input_vertex_[s], input_vertex_[next_[s]]}] = loop_of_[s];
+  std::vector<int> named;
+  for (const LoopLabel& label : input.loop_labels) {
+    int face = ChainFaces<K>::kUnbounded;
+    for (const bool forward : {true, false}) {
+      const auto at = chain_of_edge.find(forward ? std::pair{label.vertex, label.next} : std::pair{label.next, label.vertex});
+      if (at == chain_of_edge.end()) continue;
+      // The chain runs along the edge (forward) or against it: its left is the edge's left or right.
+      const bool left = forward == label.inside_left;
+      face = left ? faces.left_face(at->second) : faces.right_face(at->second);
+    }
+    named.push_back(face);
+  }
+  return named;
+}
+
 template <class K>
 void CgalGeometry<K>::adopt_boundary(Boundary b, std::vector<Point_2> pts) {
   pts_ = std::move(pts);
@@ -489,7 +513,13 @@ void CgalGeometry<K>::build_chain_boundary(const InputPolylines& input, const Fe
   auto crossings = [this](const Point_2& p, auto visit) { for_each_crossing(p, visit); };
   const ChainFaces<K> faces(chains, crossings);
   std::vector<char> included(faces.num_faces(), input.holes.empty() ? 0 : 1);
-  if (input.holes.empty()) {
+  const std::vector<int> named = named_faces(input, faces);
+  if (!input.loop_labels.empty()) {
+    // Polygons (GeoJSON, WKT): the faces inside their outer rings are the domain; a gap between
+    // neighbours, or a hole's face, is not.
+    for (const int f : named)
+      if (f >= 0) included[f] = 1;
+  } else if (input.holes.empty()) {
     for (int f = 0; f < faces.num_faces(); ++f) included[f] = faces.depth(f) % 2 == 0;
     for (const RegionSeed& seed : input.region_seeds) {
       const Point_2 p(seed.point.x, seed.point.y);
@@ -547,6 +577,16 @@ void CgalGeometry<K>::build_chain_boundary(const InputPolylines& input, const Fe
     if (right != kNoRegion) region_area[right] -= area;
   }
   mark_features(b, features);
+  for (std::size_t i = 0; i < named.size(); ++i) {
+    const std::int32_t r = region(named[i]);
+    if (r == kNoRegion) continue;
+    const auto first = std::find(named.begin(), named.begin() + static_cast<std::ptrdiff_t>(i), named[i]);
+    if (first != named.begin() + static_cast<std::ptrdiff_t>(i) && b.regions[r].label != input.loop_labels[i].label)
+      throw InputError(input.file, 0,
+                       input.loop_labels[i].name + " and " + input.loop_labels[first - named.begin()].name +
+                           " are one region (the same face) with different \"region\" labels");
+    b.regions[r].label = input.loop_labels[i].label;
+  }
   typename K::FT total = 0;
   for (std::size_t r = 0; r < b.regions.size(); ++r) {
     b.regions[r].area = CGAL::to_double(region_area[r]);

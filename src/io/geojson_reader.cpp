@@ -115,8 +115,10 @@ class GeoJsonReader {
     if (rings.empty()) fail(place, "the polygon has no rings");
     for (std::size_t k = 0; k < rings.size(); ++k) {
       const std::string here = joined(place, "ring " + std::to_string(k + 1));
-      const std::uint32_t first = rings_.add(positions(rings[k], here), detail::RingPlace{here, 0});
-      if (k == 0) input_.loop_labels.push_back(LoopLabel{first, label, place.empty() ? "the polygon" : place});
+      const detail::AddedRing ring = rings_.add(positions(rings[k], here), detail::RingPlace{here, 0});
+      if (k == 0)
+        input_.loop_labels.push_back(
+            LoopLabel{ring.first, label, place.empty() ? "the polygon" : place, ring.second, ring.counterclockwise});
     }
   }
 

@@ -44,7 +44,7 @@ std::string InputPolylines::vertex_name(std::uint32_t i) const {
                                         [](std::uint32_t v, const NamedRing& r) { return v < r.first; });
     if (after != rings.begin()) {
       const NamedRing& ring = *(after - 1);
-      return ring.name + ", point " + std::to_string(std::uint64_t{i} - ring.first + 1);
+      return ring.name + ", point " + std::to_string(std::uint64_t{i} - ring.first + ring.number);
     }
   }
   // Readers store "file number - index_base" modulo 2^32, so a 0 in a 1-based file becomes

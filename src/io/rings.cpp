@@ -2,6 +2,7 @@
 
 #include "mixquad/io.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -48,47 +49,42 @@ std::uint32_t add_ring(const std::vector<Point2>& positions, const RingPlace& pl
   return start;
 }
 
-namespace {
-
-std::tuple<double, double> smallest_point(const std::vector<Point2>& positions) {
-  std::tuple<double, double> least{positions[0].x, positions[0].y};
-  for (const Point2& p : positions) least = std::min(least, std::tuple<double, double>{p.x, p.y});
-  return least;
-}
-
-}  // namespace
-
-bool RingSet::same_ring(std::uint32_t first, std::size_t count, const std::vector<Point2>& positions) const {
-  auto equal = [](const Point2& a, const Point2& b) { return a.x == b.x && a.y == b.y; };
-  const Point2* ring = input_.points.data() + first;
-  std::size_t start = 0;
-  while (start < count && !equal(ring[start], positions[0])) ++start;
-  if (start == count) return false;
-  bool forward = true, backward = true;
-  for (std::size_t k = 0; k < count && (forward || backward); ++k) {
-    forward = forward && equal(positions[k], ring[(start + k) % count]);
-    backward = backward && equal(positions[k], ring[(start + count - k) % count]);
+AddedRing RingSet::add(const std::vector<Point2>& positions, const RingPlace& place) {
+  // Checked on a scratch input first (closed, finite, no zero-length edge), then merged.
+  InputPolylines scratch;
+  scratch.file = input_.file;
+  add_ring(positions, place, scratch);
+  const std::size_t count = scratch.points.size();
+  if (input_.points.size() + count > std::numeric_limits<std::uint32_t>::max())
+    throw InputError(input_.file, place.line, place.name + ": too many points (more than 2^32 in the file)");
+  std::vector<std::uint32_t> index(count);
+  double twice_area = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Point2& p = scratch.points[k];
+    const Point2& q = scratch.points[(k + 1) % count];
+    twice_area += (p.x - scratch.points[0].x) * (q.y - scratch.points[0].y) - (q.x - scratch.points[0].x) * (p.y - scratch.points[0].y);
+    const auto [at, added] = point_at_.try_emplace({p.x, p.y}, static_cast<std::uint32_t>(input_.points.size()));
+    index[k] = at->second;
+    if (!added) {
+      for (std::size_t j = 0; j < k; ++j)
+        if (index[j] == index[k])
+          throw InputError(input_.file, place.line,
+                           place.name + ": " + point_number(j) + " and " + point_number(k) +
+                               " have the same coordinates: the ring touches itself");
+      continue;
+    }
+    // A run of new points is named by the ring, from this point's number on.
+    if (k == 0 || index[k - 1] != index[k] - 1 || input_.rings.empty() || input_.rings.back().name != place.name)
+      input_.rings.push_back(NamedRing{index[k], place.name, static_cast<std::uint32_t>(k + 1)});
+    input_.points.push_back(p);
+    input_.point_line.push_back(place.line);
   }
-  return forward || backward;
-}
-
-std::uint32_t RingSet::add(const std::vector<Point2>& positions, const RingPlace& place) {
-  // Checked and appended first; a repeat is then taken back (its points are the earlier ring's).
-  const std::size_t points = input_.points.size(), segments = input_.segments.size();
-  const std::uint32_t first = add_ring(positions, place, input_);
-  const std::vector<Point2> ring(input_.points.begin() + first, input_.points.end());
-  const auto [x, y] = smallest_point(ring);
-  std::vector<std::uint32_t>& same_key = by_key_[{ring.size(), x, y}];
-  for (const std::uint32_t earlier : same_key) {
-    if (!same_ring(earlier, ring.size(), ring)) continue;
-    input_.points.resize(points);
-    input_.point_line.resize(points);
-    input_.segments.resize(segments);
-    input_.rings.pop_back();
-    return earlier;
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint32_t a = index[k], b = index[(k + 1) % count];
+    if (segment_between_.try_emplace({std::min(a, b), std::max(a, b)}, static_cast<std::uint32_t>(input_.segments.size())).second)
+      input_.segments.push_back(InputSegment{a, b, place.line});
   }
-  same_key.push_back(first);
-  return first;
+  return AddedRing{index[0], index[1], twice_area > 0};
 }
 
 std::string one_line(std::string text, std::size_t limit) {

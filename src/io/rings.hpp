@@ -1,7 +1,9 @@
 // Closed rings given as positions with the first repeated at the end (GeoJSON, WKT), turned
-// into the loops of InputPolylines. Such inputs have no hole points: loop nesting decides,
-// which is what GeoJSON and WKT mean for valid polygons (an interior ring bounds a hole, a
-// polygon inside a hole is an island).
+// into the points and segments of InputPolylines. Such inputs have no hole points: loop nesting
+// decides, which is what GeoJSON and WKT mean for valid polygons (an interior ring bounds a
+// hole, a polygon inside a hole is an island). Rings may share borders (neighbouring
+// polygons): a point at an earlier point's coordinates is that point, a segment between two
+// points already joined is that segment, so shared borders become interfaces.
 #pragma once
 
 #include <cstdint>
@@ -27,21 +29,25 @@ struct RingPlace {
 // a coordinate that is not finite.
 std::uint32_t add_ring(const std::vector<Point2>& positions, const RingPlace& place, InputPolylines& input);
 
-// The rings of one input, each added once: a ring that repeats an earlier one (the same points
-// in the same cyclic order, either way round) is that ring again, the border two polygons
-// share (a polygon filling another's hole): it becomes one loop, an interface.
+// A ring as added: its first two points and its orientation (a region label names the face
+// inside it by that edge).
+struct AddedRing {
+  std::uint32_t first = 0, second = 0;
+  bool counterclockwise = true;
+};
+
+// The rings of one input, their points and segments merged where rings share them. A ring
+// that comes back to one of its own points is refused (it touches itself).
 class RingSet {
  public:
   explicit RingSet(InputPolylines& input) : input_(input) {}
-  // add_ring, or the first vertex of the earlier ring this one repeats.
-  std::uint32_t add(const std::vector<Point2>& positions, const RingPlace& place);
+  // Checks the ring as add_ring does and adds what is new of it.
+  AddedRing add(const std::vector<Point2>& positions, const RingPlace& place);
 
  private:
-  bool same_ring(std::uint32_t first, std::size_t count, const std::vector<Point2>& positions) const;
-
   InputPolylines& input_;
-  // Rings by their point count and smallest point: (count, x, y) -> first vertices.
-  std::map<std::tuple<std::size_t, double, double>, std::vector<std::uint32_t>> by_key_;
+  std::map<std::tuple<double, double>, std::uint32_t> point_at_;
+  std::map<std::tuple<std::uint32_t, std::uint32_t>, std::uint32_t> segment_between_;  // (lower, higher) point
 };
 
 // A parser's message (or a token) fit for a one-line error: non-printable characters become

@@ -197,7 +197,9 @@ InputPolylines read_wkt(const std::string& path) {
   };
   // Each polygon is a region (label 0): the face inside its outer ring.
   for (std::size_t k = 0; k < polygons.size(); ++k) {
-    input.loop_labels.push_back(LoopLabel{add(polygons[k].outer()), 0, "polygon " + std::to_string(k + 1)});
+    const detail::AddedRing outer = add(polygons[k].outer());
+    input.loop_labels.push_back(
+        LoopLabel{outer.first, 0, "polygon " + std::to_string(k + 1), outer.second, outer.counterclockwise});
     for (const auto& inner : polygons[k].inners()) add(inner);
   }
   return input;

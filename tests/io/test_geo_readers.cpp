@@ -143,8 +143,8 @@ TEST_F(Readers, WktErrorsNameTheLineAndRing) {
       {"MULTIPOLYGON (((0 0, 1 0, 1 1, 0 0)),\n\n ((5 5, 6 5, 5 5)))", 3, "polygon 2, ring 1: the ring has 3 points"},
       {"POLYGON ((0 0, 1 0, 1 1, 0 0), (0.2 0.1, 0.5 0.1, nan 0.2, 0.2 0.1))", 1,
        "ring 2: point 3 has a coordinate that is not a finite number"},
-      {"POLYGON ((0 0, 4 0, 4 4, 0 0),\n (5 0, 6 0, 5 1, 5 0), (6 0, 7 0, 7 1, 6 0))", 2,
-       "ring 2, point 2 and ring 3, point 1 have the same coordinates"},
+      {"POLYGON ((0 0, 4 0, 4 4, 0 0),\n (1 0.5, 2 0.5, 3 2, 2 0.5, 1.5 1, 1 0.5))", 2,
+       "ring 2: point 2 and point 4 have the same coordinates: the ring touches itself"},
   };
   for (const BadCase& c : cases) expect_error("bad.wkt", c.content, c.line, c.phrase);
   expect_error("nul.wkt", std::string("POLYGON ((0 0, 1 0, 1 1, 0 0))\0", 31), 0, "binary data (a NUL byte)");
@@ -243,6 +243,28 @@ TEST(BundledData, PolygonsSharingRingsAreRegionsLikeSeededPolyFaces) {
   EXPECT_EQ(a.xy, b.xy);
   EXPECT_EQ(a.cell_node, b.cell_node);
   EXPECT_EQ(a.cell_labels(), b.cell_labels());
+}
+
+// Neighbouring polygons share parts of their rings: the shared borders are interfaces between
+// the polygons' regions, meeting the outline and each other at junctions. The countries of
+// neighbours.geojson are the faces of neighbours.poly (its lake an interior ring): the same
+// labels, the same areas, and a valid mesh.
+TEST(BundledData, NeighbouringPolygonsShareTheirBordersAsInterfaces) {
+  const std::string dir = std::string(MIXQUAD_SOURCE_DIR) + "/data/regions/";
+  mixquad::Options options;
+  options.surface_level = 5;
+  const mixquad::Domain geojson = mixquad::Domain::from_file(dir + "neighbours.geojson", options);
+  const mixquad::Domain poly = mixquad::Domain::from_file(dir + "neighbours.poly", options);
+  EXPECT_TRUE(geojson.has_junctions());
+  EXPECT_EQ(geojson.num_interfaces(), poly.num_interfaces());
+  std::map<int, double> expected, found;
+  for (const mixquad::DomainRegion& r : poly.regions()) expected[r.label] += r.area;
+  for (const mixquad::DomainRegion& r : geojson.regions()) found[r.label] += r.area;
+  ASSERT_EQ(found.size(), 3u);
+  for (const auto& [label, area] : expected) EXPECT_NEAR(found.at(label), area, 1e-12) << "label " << label;
+  const mixquad::MeshResult r = mixquad::generate_mesh(geojson, options);
+  EXPECT_TRUE(r.stats.check.valid());
+  EXPECT_EQ(r.mesh.distinct_labels().size(), 3u);
 }
 
 }  // namespace

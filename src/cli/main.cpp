@@ -39,7 +39,8 @@ void print_summary(const mixquad::cli::Request& request, const mixquad::Domain& 
   const bool labelled = std::any_of(regions.begin(), regions.end(), [](const mixquad::DomainRegion& r) { return r.label != 0; });
   if (labelled || domain.num_interfaces() > 0)
     std::printf(", %zu regions (%zu interfaces)", regions.size(), domain.num_interfaces());
-  if (domain.num_constraints() > 0) std::printf(", %zu constraints", domain.num_constraints());
+  if (domain.num_constraints() > 0)
+    std::printf(", %zu constraint%s", domain.num_constraints(), domain.num_constraints() == 1 ? "" : "s");
   std::printf("\n");
   std::printf("  quadtree  %zu leaves, deepest level %d\n", s.leaves, s.max_level);
   std::printf("  mesh      %zu nodes, %zu elements: %zu quads (%.1f %%), %zu triangles", result.mesh.num_nodes(), cells,

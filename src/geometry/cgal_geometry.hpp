@@ -510,7 +510,7 @@ void CgalGeometry<K>::mark_features(Boundary& b, const FeatureAngles& features) 
 template <class K>
 void CgalGeometry<K>::build_chain_boundary(const InputPolylines& input, const FeatureAngles& features) {
   const ChainSet<K> chains{pts_, next_, loop_offset_, input_vertex_};
-  auto crossings = [this](const Point_2& p, auto visit) { for_each_crossing(p, visit); };
+  auto crossings = [this](const Point_2& p, auto visit) { this->for_each_crossing(p, visit); };
   const ChainFaces<K> faces(chains, crossings);
   std::vector<char> included(faces.num_faces(), input.holes.empty() ? 0 : 1);
   const std::vector<int> named = named_faces(input, faces);

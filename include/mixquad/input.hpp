@@ -32,6 +32,7 @@ struct InputSegment {
   std::uint32_t a = 0;  // 0-based vertex indices
   std::uint32_t b = 0;
   int line = 0;         // line in the source file (1-based), 0 if unknown
+  bool constraint = false;  // from a --constraint file (add_constraints)
 };
 
 // A closed loop (vertex indices in walking order, first vertex not repeated at the end), or an
@@ -92,6 +93,7 @@ struct InputPolylines {
   std::vector<RegionSeed> region_seeds;  // may be empty: every face gets label 0
   std::vector<LoopLabel> loop_labels;    // may be empty
   std::vector<ConstraintSource> constraint_sources;  // in order of `first`; empty without constraints
+  std::vector<std::uint32_t> constraint_point_number;  // per point from `first` on: its 0-based index in its file
   std::vector<InputLoop> loops;   // loops and chains, filled by assemble_loops()
 
   // Whether point v came from a constraint file (where polylines may end anywhere).

@@ -91,8 +91,8 @@ class CgalGeometry final : public Geometry {
   bool on_boundary(const Point_2& p) const;
   int segment_file_number(const InputPolylines& input, std::uint32_t s) const;
   int segment_line(const InputPolylines& input, std::uint32_t s) const;
-  // Whether working segment s came from a --constraint file (an end of it did).
-  bool is_constraint_edge(const InputPolylines& input, std::uint32_t s) const;
+  // Whether working segment s came from a --constraint file.
+  bool is_constraint_edge(std::uint32_t s) const;
   // "segments 3 and 7", or for named rings "the edges from <vertex> and <vertex>".
   std::string segment_pair_name(const InputPolylines& input, std::uint32_t s, std::uint32_t t) const;
 
@@ -104,6 +104,7 @@ class CgalGeometry final : public Geometry {
   std::vector<std::uint32_t> loop_of_;
   std::vector<std::uint32_t> loop_offset_;
   std::vector<std::uint32_t> input_vertex_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> constraint_edges_;  // input vertices, sorted pairs
   SegmentTree<K> tree_;
   // Per boundary loop: the region just inside it (kNoRegion for a hole or a chain).
   std::vector<std::int32_t> loop_inside_region_;
@@ -118,7 +119,7 @@ CgalGeometry<K>::CgalGeometry(const InputPolylines& input, Kernel kind,
   load_input_loops(input);
   tree_.build(pts_, next_, kChainEnd);
   check_intersections(input);
-  if (std::find(next_.begin(), next_.end(), kChainEnd) != next_.end()) {
+  if (std::find(next_.begin(), next_.end(), kChainEnd) != next_.end() || !constraint_edges_.empty()) {
     build_chain_boundary(input, features);
   } else {
     const LoopNesting nesting = nest_loops();
@@ -131,6 +132,9 @@ CgalGeometry<K>::CgalGeometry(const InputPolylines& input, Kernel kind,
 
 template <class K>
 void CgalGeometry<K>::load_input_loops(const InputPolylines& input) {
+  for (const InputSegment& seg : input.segments)
+    if (seg.constraint) constraint_edges_.emplace_back(std::min(seg.a, seg.b), std::max(seg.a, seg.b));
+  std::sort(constraint_edges_.begin(), constraint_edges_.end());
   loop_offset_.assign(1, 0);
   for (std::size_t k = 0; k < input.loops.size(); ++k) {
     const auto& verts = input.loops[k].vertices;
@@ -169,8 +173,9 @@ std::string CgalGeometry<K>::segment_pair_name(const InputPolylines& input, std:
 }
 
 template <class K>
-bool CgalGeometry<K>::is_constraint_edge(const InputPolylines& input, std::uint32_t s) const {
-  return input.is_constraint_point(input_vertex_[s]) || input.is_constraint_point(input_vertex_[next_[s]]);
+bool CgalGeometry<K>::is_constraint_edge(std::uint32_t s) const {
+  const std::uint32_t a = input_vertex_[s], b = input_vertex_[next_[s]];
+  return std::binary_search(constraint_edges_.begin(), constraint_edges_.end(), std::pair{std::min(a, b), std::max(a, b)});
 }
 
 template <class K>
@@ -217,7 +222,7 @@ void CgalGeometry<K>::check_intersections(const InputPolylines& input) const {
       if (chains) {
         // Chains have no loop to name, and a constraint's edges are in a file of their own.
         msg << "the edges from " << input.vertex_pair_name(input_vertex_[s], input_vertex_[t]) << " cross or touch";
-        const std::uint32_t in_constraint = is_constraint_edge(input, s) ? s : is_constraint_edge(input, t) ? t : kChainEnd;
+        const std::uint32_t in_constraint = is_constraint_edge(s) ? s : is_constraint_edge(t) ? t : kChainEnd;
         if (in_constraint != kChainEnd) {
           const std::uint32_t v = input.is_constraint_point(input_vertex_[in_constraint]) ? input_vertex_[in_constraint]
                                                                                          : input_vertex_[next_[in_constraint]];
@@ -512,20 +517,39 @@ void CgalGeometry<K>::build_chain_boundary(const InputPolylines& input, const Fe
   const ChainSet<K> chains{pts_, next_, loop_offset_, input_vertex_};
   auto crossings = [this](const Point_2& p, auto visit) { this->for_each_crossing(p, visit); };
   const ChainFaces<K> faces(chains, crossings);
-  std::vector<char> included(faces.num_faces(), input.holes.empty() ? 0 : 1);
+  // Constraints part no face: the faces on their two sides are one (a group), and a group
+  // holding the outside is not domain.
+  const int nf = faces.num_faces();
+  DisjointSets joined(static_cast<std::size_t>(nf) + 1);  // face f is f + 1, the outside 0
+  for (std::uint32_t k = 0; k < chains.num_chains(); ++k)
+    if (is_constraint_edge(loop_offset_[k])) joined.unite(faces.left_face(k) + 1, faces.right_face(k) + 1);
+  std::vector<int> group_of_root(static_cast<std::size_t>(nf) + 1, -1), group(nf, -1);
+  int groups = 0;
+  for (int f = 0; f < nf; ++f) {
+    const std::uint32_t root = joined.find(f + 1);
+    if (root == joined.find(0)) continue;
+    if (group_of_root[root] < 0) group_of_root[root] = groups++;
+    group[f] = group_of_root[root];
+  }
+  auto group_at = [&](int face) { return face < 0 ? -1 : group[face]; };
+  std::vector<char> included(groups, input.holes.empty() ? 0 : 1);
   const std::vector<int> named = named_faces(input, faces);
   if (!input.loop_labels.empty()) {
     // Polygons (GeoJSON, WKT): the faces inside their outer rings are the domain; a gap between
     // neighbours, or a hole's face, is not.
     for (const int f : named)
-      if (f >= 0) included[f] = 1;
+      if (group_at(f) >= 0) included[group_at(f)] = 1;
   } else if (input.holes.empty()) {
-    for (int f = 0; f < faces.num_faces(); ++f) included[f] = faces.depth(f) % 2 == 0;
+    // A group is as deep as its outermost face (a constraint's ring inside a face is no hole).
+    std::vector<int> depth(groups, std::numeric_limits<int>::max());
+    for (int f = 0; f < nf; ++f)
+      if (group[f] >= 0) depth[group[f]] = std::min(depth[group[f]], faces.depth(f));
+    for (int g = 0; g < groups; ++g) included[g] = depth[g] % 2 == 0;
     for (const RegionSeed& seed : input.region_seeds) {
       const Point_2 p(seed.point.x, seed.point.y);
       if (on_boundary(p)) continue;  // refused by label_regions
-      const int f = faces.face_at(p, crossings);
-      if (f >= 0) included[f] = 1;
+      const int g = group_at(faces.face_at(p, crossings));
+      if (g >= 0) included[g] = 1;
     }
   }
   for (std::size_t h = 0; h < input.holes.size(); ++h) {
@@ -533,24 +557,34 @@ void CgalGeometry<K>::build_chain_boundary(const InputPolylines& input, const Fe
     if (on_boundary(p))
       throw InputError(input.file, input.hole_line[h],
                        "hole point " + std::to_string(h + input.index_base) + " lies on the boundary");
-    const int f = faces.face_at(p, crossings);
-    if (f >= 0) included[f] = 0;
+    const int g = group_at(faces.face_at(p, crossings));
+    if (g >= 0) included[g] = 0;
   }
-  const PinchedJunction pinch = faces.first_pinch(included);
+  std::vector<char> included_face(nf, 0);
+  for (int f = 0; f < nf; ++f) included_face[f] = group[f] >= 0 && included[group[f]];
+  const PinchedJunction pinch = faces.first_pinch(included_face);
   if (pinch.vertex != kChainEnd)
-    throw InputError(input.file, pinch.vertex < input.point_line.size() ? input.point_line[pinch.vertex] : 0,
+    throw InputError(input.constraint_file(pinch.vertex), pinch.vertex < input.point_line.size() ? input.point_line[pinch.vertex] : 0,
                      input.vertex_name(pinch.vertex) + " is a junction of " + std::to_string(pinch.degree) +
                          " segments where the domain touches itself (a face on two sides of it, or regions "
                          "meeting at a point only)");
   Boundary b;
-  std::vector<std::int32_t> region_of_face(faces.num_faces(), kNoRegion);
-  for (int f = 0; f < faces.num_faces(); ++f) {
-    if (!included[f]) continue;
-    region_of_face[f] = static_cast<std::int32_t>(b.regions.size());
+  std::vector<std::int32_t> region_of_group(groups, kNoRegion);
+  for (int g = 0; g < groups; ++g) {
+    if (!included[g]) continue;
+    region_of_group[g] = static_cast<std::int32_t>(b.regions.size());
     b.regions.push_back(Region{0, 0.0, 0.0});
   }
   if (b.regions.empty()) throw InputError(input.file, 0, "the domain is empty (every face is a hole)");
-  auto region = [&](int face) { return face < 0 ? kNoRegion : region_of_face[face]; };
+  auto region = [&](int face) { return group_at(face) < 0 ? kNoRegion : region_of_group[group_at(face)]; };
+  // A constraint lies inside the domain, with one region on both sides.
+  for (std::uint32_t k = 0; k < chains.num_chains(); ++k) {
+    if (!is_constraint_edge(loop_offset_[k]) || region(faces.left_face(k)) != kNoRegion) continue;
+    const std::uint32_t s = loop_offset_[k];
+    const std::uint32_t v = input.is_constraint_point(input_vertex_[s]) ? input_vertex_[s] : input_vertex_[next_[s]];
+    throw InputError(input.constraint_file(v), segment_line(input, s),
+                     "the constraint through " + input.vertex_name(v) + " lies outside the domain (or leaves it)");
+  }
   std::vector<Point_2> pts;
   std::vector<typename K::FT> region_area(b.regions.size(), 0);
   const Point_2 ref = pts_[0];
@@ -577,14 +611,15 @@ void CgalGeometry<K>::build_chain_boundary(const InputPolylines& input, const Fe
     if (right != kNoRegion) region_area[right] -= area;
   }
   mark_features(b, features);
+  std::vector<int> named_by(b.regions.size(), -1);  // per region: the first label naming it
   for (std::size_t i = 0; i < named.size(); ++i) {
     const std::int32_t r = region(named[i]);
     if (r == kNoRegion) continue;
-    const auto first = std::find(named.begin(), named.begin() + static_cast<std::ptrdiff_t>(i), named[i]);
-    if (first != named.begin() + static_cast<std::ptrdiff_t>(i) && b.regions[r].label != input.loop_labels[i].label)
+    if (named_by[r] >= 0 && b.regions[r].label != input.loop_labels[i].label)
       throw InputError(input.file, 0,
-                       input.loop_labels[i].name + " and " + input.loop_labels[first - named.begin()].name +
+                       input.loop_labels[i].name + " and " + input.loop_labels[named_by[r]].name +
                            " are one region (the same face) with different \"region\" labels");
+    if (named_by[r] < 0) named_by[r] = static_cast<int>(i);
     b.regions[r].label = input.loop_labels[i].label;
   }
   typename K::FT total = 0;

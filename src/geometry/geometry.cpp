@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
+#include <utility>
 
 #include "mixquad/io.hpp"
 
@@ -25,7 +27,7 @@ std::unique_ptr<Geometry> make_geometry(const InputPolylines& input, Kernel kern
   const Boundary& b = g->boundary();
   if (v != std::numeric_limits<std::uint32_t>::max() && b.min_separation <= 1.5 * b.coordinate_ulp()) {
     const std::uint32_t k = b.input_vertex[v];
-    throw InputError(input.file, k < input.point_line.size() ? input.point_line[k] : 0,
+    throw InputError(input.constraint_file(k), k < input.point_line.size() ? input.point_line[k] : 0,
                      input.vertex_name(k) +
                          " is within 1.5 ulps of a segment not its own (or of another vertex): doubles cannot keep "
                          "them apart at these coordinates");
@@ -125,19 +127,24 @@ bool strictly_inside_segment(const Point2& p, const Point2& a, const Point2& b) 
 }
 
 // Splits the segments [first, last) of `input` at every listed point lying strictly inside one
-// (both parts are looked at again, so a segment may take several points).
-void split_segments_at(InputPolylines& input, std::size_t first, std::size_t last,
-                       const std::vector<std::uint32_t>& points) {
+// (both parts are looked at again, so a segment may take several points). Only the points in
+// a segment's x range are tried (sorted by x).
+void split_segments_at(InputPolylines& input, std::size_t first, std::size_t last, std::vector<std::uint32_t> points) {
+  std::sort(points.begin(), points.end(), [&](std::uint32_t u, std::uint32_t v) { return input.points[u].x < input.points[v].x; });
+  auto by_x = [&](std::uint32_t v, double x) { return input.points[v].x < x; };
   std::vector<std::size_t> work;
   for (std::size_t s = first; s < last; ++s) work.push_back(s);
   while (!work.empty()) {
     const std::size_t s = work.back();
     work.pop_back();
-    for (const std::uint32_t v : points) {
-      InputSegment& seg = input.segments[s];
-      if (!strictly_inside_segment(input.points[v], input.points[seg.a], input.points[seg.b])) continue;
-      const InputSegment rest{v, seg.b, seg.line};
-      seg.b = v;
+    const InputSegment seg = input.segments[s];
+    const Point2 &a = input.points[seg.a], &b = input.points[seg.b];
+    for (auto at = std::lower_bound(points.begin(), points.end(), std::min(a.x, b.x), by_x);
+         at != points.end() && input.points[*at].x <= std::max(a.x, b.x); ++at) {
+      if (!strictly_inside_segment(input.points[*at], a, b)) continue;
+      InputSegment rest = seg;
+      rest.a = *at;
+      input.segments[s].b = *at;
       input.segments.push_back(rest);
       work.push_back(s);
       work.push_back(input.segments.size() - 1);
@@ -146,14 +153,28 @@ void split_segments_at(InputPolylines& input, std::size_t first, std::size_t las
   }
 }
 
+// A loop label names its face by the edge from its vertex to the next: where a constraint
+// split that edge, by the piece from its vertex.
+void follow_split_label_edges(InputPolylines& input, const std::vector<std::uint32_t>& added) {
+  for (LoopLabel& label : input.loop_labels) {
+    const Point2 a = input.points[label.vertex], b = input.points[label.next];
+    double nearest = std::hypot(b.x - a.x, b.y - a.y);
+    for (const std::uint32_t v : added) {
+      const Point2& p = input.points[v];
+      if (!strictly_inside_segment(p, a, b) || std::hypot(p.x - a.x, p.y - a.y) >= nearest) continue;
+      nearest = std::hypot(p.x - a.x, p.y - a.y);
+      label.next = v;
+    }
+  }
+}
+
 }  // namespace
 
 void add_constraints(InputPolylines& domain, const std::vector<InputPolylines>& constraints) {
   const std::size_t domain_segments = domain.segments.size();
-  std::vector<std::uint32_t> domain_points(domain.points.size());
-  std::iota(domain_points.begin(), domain_points.end(), 0u);
+  std::map<std::pair<double, double>, std::uint32_t> point_at;  // every point so far, by coordinates
+  for (std::uint32_t v = 0; v < domain.points.size(); ++v) point_at.emplace(std::pair{domain.points[v].x, domain.points[v].y}, v);
   std::vector<std::uint32_t> added_points;
-  const std::size_t first_added_segment = domain.segments.size();
   for (const InputPolylines& c : constraints) {
     if (c.segments.empty()) throw InputError(c.file, 0, "the constraint file has no segments");
     domain.constraint_sources.push_back(
@@ -161,29 +182,28 @@ void add_constraints(InputPolylines& domain, const std::vector<InputPolylines>& 
     std::vector<std::uint32_t> index(c.points.size());
     for (std::uint32_t v = 0; v < c.points.size(); ++v) {
       const Point2& p = c.points[v];
-      const auto same = std::find_if(domain_points.begin(), domain_points.end(), [&](std::uint32_t d) {
-        return domain.points[d].x == p.x && domain.points[d].y == p.y;
-      });
-      if (same != domain_points.end()) {
-        index[v] = *same;
-        continue;
-      }
-      index[v] = static_cast<std::uint32_t>(domain.points.size());
+      const auto [at, added] = point_at.emplace(std::pair{p.x, p.y}, static_cast<std::uint32_t>(domain.points.size()));
+      index[v] = at->second;
+      if (!added) continue;  // the point of the domain, or of an earlier constraint, with its coordinates
       added_points.push_back(index[v]);
       domain.points.push_back(p);
       domain.point_line.push_back(v < c.point_line.size() ? c.point_line[v] : 0);
+      domain.constraint_point_number.push_back(v);
     }
     for (const InputSegment& s : c.segments) {
       if (s.a >= c.points.size() || s.b >= c.points.size())
         throw InputError(c.file, s.line, "segment uses a vertex that does not exist");
       if (c.points[s.a].x == c.points[s.b].x && c.points[s.a].y == c.points[s.b].y)
         throw InputError(c.file, s.line, "segment has zero length");
-      domain.segments.push_back(InputSegment{index[s.a], index[s.b], s.line});
+      domain.segments.push_back(InputSegment{index[s.a], index[s.b], s.line, true});
     }
   }
   const std::size_t constraint_segments = domain.segments.size();
+  std::vector<std::uint32_t> all_points(domain.points.size());
+  std::iota(all_points.begin(), all_points.end(), 0u);
   split_segments_at(domain, 0, domain_segments, added_points);
-  split_segments_at(domain, first_added_segment, constraint_segments, domain_points);
+  split_segments_at(domain, domain_segments, constraint_segments, all_points);
+  follow_split_label_edges(domain, added_points);
 }
 
 std::unique_ptr<RefinementShape> make_drawing_shape(const InputPolylines& drawing, Kernel kernel) {

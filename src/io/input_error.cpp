@@ -36,8 +36,9 @@ const std::string& InputPolylines::constraint_file(std::uint32_t v) const {
 std::string InputPolylines::vertex_name(std::uint32_t i) const {
   if (is_constraint_point(i)) {
     const ConstraintSource& source = source_of(constraint_sources, i);
-    return "vertex " + std::to_string(std::uint64_t{i} - source.first + static_cast<std::uint64_t>(source.index_base)) +
-           " of " + source.file;
+    const std::uint32_t number = constraint_point_number[i - constraint_sources.front().first];
+    return "vertex " + std::to_string(std::uint64_t{number} + static_cast<std::uint64_t>(source.index_base)) + " of " +
+           source.file;
   }
   if (!rings.empty()) {
     const auto after = std::upper_bound(rings.begin(), rings.end(), i,

@@ -128,6 +128,12 @@ void check_duplicate_segments(const InputPolylines& input, const Incidence& inc)
   }
   if (duplicate == kNone) return;
   const InputSegment& seg = input.segments[duplicate];
+  if (input.is_constraint_point(seg.a) || input.is_constraint_point(seg.b)) {
+    // A constraint running along a segment of the domain (or of another constraint).
+    const std::uint32_t v = input.is_constraint_point(seg.a) ? seg.a : seg.b;
+    throw InputError(input.constraint_file(v), seg.line,
+                     "the segment from " + input.vertex_pair_name(seg.a, seg.b) + " is there already");
+  }
   fail(input, seg.line,
        "duplicate segment " + vertex_number(input, seg.a) + "-" + vertex_number(input, seg.b) +
            " (" + segment_name(input, original) + " joins the same vertices)");

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <unordered_map>
 
 namespace mixquad::detail {
 namespace {
@@ -58,6 +59,7 @@ AddedRing RingSet::add(const std::vector<Point2>& positions, const RingPlace& pl
   if (input_.points.size() + count > std::numeric_limits<std::uint32_t>::max())
     throw InputError(input_.file, place.line, place.name + ": too many points (more than 2^32 in the file)");
   std::vector<std::uint32_t> index(count);
+  std::unordered_map<std::uint32_t, std::size_t> position_in_ring;  // its points met so far
   double twice_area = 0;
   for (std::size_t k = 0; k < count; ++k) {
     const Point2& p = scratch.points[k];
@@ -66,13 +68,15 @@ AddedRing RingSet::add(const std::vector<Point2>& positions, const RingPlace& pl
     const auto [at, added] = point_at_.try_emplace({p.x, p.y}, static_cast<std::uint32_t>(input_.points.size()));
     index[k] = at->second;
     if (!added) {
-      for (std::size_t j = 0; j < k; ++j)
-        if (index[j] == index[k])
-          throw InputError(input_.file, place.line,
-                           place.name + ": " + point_number(j) + " and " + point_number(k) +
-                               " have the same coordinates: the ring touches itself");
+      // Shared with an earlier ring, or with this one: the ring touches itself.
+      const auto [seen, first_time] = position_in_ring.try_emplace(index[k], k);
+      if (!first_time)
+        throw InputError(input_.file, place.line,
+                         place.name + ": " + point_number(seen->second) + " and " + point_number(k) +
+                             " have the same coordinates: the ring touches itself");
       continue;
     }
+    position_in_ring.emplace(index[k], k);
     // A run of new points is named by the ring, from this point's number on.
     if (k == 0 || index[k - 1] != index[k] - 1 || input_.rings.empty() || input_.rings.back().name != place.name)
       input_.rings.push_back(NamedRing{index[k], place.name, static_cast<std::uint32_t>(k + 1)});

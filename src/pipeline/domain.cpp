@@ -34,7 +34,12 @@ Domain Domain::from_polylines(InputPolylines input, const Options& options) {
 const InputPolylines& Domain::input() const { return impl_->input; }
 const std::vector<std::string>& Domain::warnings() const { return impl_->geometry->warnings(); }
 std::size_t Domain::num_loops() const { return impl_->geometry->boundary().num_loops(); }
-std::size_t Domain::num_vertices() const { return impl_->geometry->boundary().points.size(); }
+std::size_t Domain::num_vertices() const {
+  const Boundary& b = impl_->geometry->boundary();
+  std::size_t n = 0;
+  for (std::size_t v = 0; v < b.points.size(); ++v) n += b.first_copy[v] == v;  // a junction once
+  return n;
+}
 double Domain::area() const { return impl_->geometry->boundary().area; }
 const Geometry& Domain::geometry() const { return *impl_->geometry; }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -205,6 +206,50 @@ TEST(Constraints, ACrackFromTheBoundaryAndAFloatingLineAreFollowedAtEveryLevel) 
       for (const Point2& p : {crack.back(), fault.front(), fault.back()}) ends += r.mesh.xy[2 * n] == p.x && r.mesh.xy[2 * n + 1] == p.y;
     EXPECT_EQ(ends, 3u);
   }
+}
+
+TEST(Constraints, AConstraintPartsNoRegion) {
+  // A closed ring inside the square, and a line across it from side to side: still one region
+  // of the square's area, with a seed's label and size bound over all of it.
+  InputPolylines ring = polyline({{4, 6}, {5, 6}, {5, 7}, {4, 7}, {4, 6}});
+  ring.points.pop_back();
+  ring.segments.back().b = 0;
+  Options options;
+  options.constraints = {ring, polyline({{0, 2}, {10, 3}})};
+  InputPolylines square = test::make_input({test::square(0, 0, 10)});
+  square.region_seeds = {RegionSeed{{1, 1}, 4, 0.5, 0}};
+  const Domain domain = Domain::from_polylines(square, options);
+  ASSERT_EQ(domain.regions().size(), 1u);
+  EXPECT_EQ(domain.regions()[0].label, 4);
+  EXPECT_DOUBLE_EQ(domain.area(), 100);
+  EXPECT_EQ(domain.num_constraints(), 2u);
+  const MeshResult r = mesh_of(domain, 3);
+  EXPECT_EQ(r.stats.check.unfollowed_constraints, 0u);
+  double largest = 0;
+  for (std::size_t c = 0; c < r.mesh.num_cells(); ++c) largest = std::max(largest, cell_signed_area(r.mesh, c));
+  EXPECT_LE(largest, 0.5);  // the bound holds on both sides of the line
+  EXPECT_NEAR(length_along(r.mesh, {{4, 6}, {5, 6}, {5, 7}, {4, 7}, {4, 6}}, 1e-12), 4, 1e-9);
+}
+
+TEST(Constraints, AConstraintOutsideTheDomainIsRefused) {
+  // Out through the square's corner (10, 0) and back in at (10, 10).
+  const std::string why =
+      refusal(test::make_input({test::square(0, 0, 10)}), {polyline({{5, 5}, {10, 0}, {12, 5}, {10, 10}})});
+  EXPECT_EQ(why.rfind("constraint.poly:", 0), 0u) << why;
+  EXPECT_NE(why.find("lies outside the domain"), std::string::npos) << why;
+  // Vertices merged with the domain's keep their file's numbers in messages.
+  const std::string crossing = refusal(test::make_input({test::square(0, 0, 10)}), {polyline({{0, 0}, {3, 3}, {3, 12}})});
+  EXPECT_NE(crossing.find("vertex 2 of constraint.poly"), std::string::npos) << crossing;
+}
+
+TEST(Constraints, APolygonKeepsItsFaceWhenAConstraintSplitsItsFirstEdge) {
+  const std::string path = ::testing::TempDir() + "/square.geojson";
+  std::ofstream(path) << R"({"type": "Polygon", "coordinates": [[[0, 0], [10, 0], [10, 10], [0, 10], [0, 0]]]})";
+  Options options;
+  options.constraints = {polyline({{5, 0}, {5, 5}})};
+  const Domain domain = Domain::from_file(path, options);
+  EXPECT_DOUBLE_EQ(domain.area(), 100);
+  EXPECT_EQ(domain.num_constraints(), 1u);
 }
 
 TEST(Constraints, TheCheckerRefusesAMeshThatIgnoresAConstraint) {

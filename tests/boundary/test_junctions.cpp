@@ -280,5 +280,28 @@ TEST(Constraints, BadConstraintsAreRefusedNamingTheirFile) {
       << why;
 }
 
+// Inputs the stress campaign's junction and constraint families found meshes refused by the
+// checker for (tests/stress/regressions/junctions/): a bridge's edges recombined away, a
+// constraint's chord across collinear vertices measured segment by segment, an edge's
+// midpoint an ulp off its constraint at 1e9.
+TEST(Junctions, StressRegressionsGiveValidMeshes) {
+  const std::string dir = test::source_dir() + "/tests/stress/regressions/junctions/";
+  struct Case {
+    const char* file;
+    int all, surface;
+    const char* constraints;
+  };
+  for (const Case& c : {Case{"bridge_recombined_s1_0.poly", 0, 4, nullptr}, Case{"chord_over_collinear_s1_19.poly", 2, 7, nullptr},
+                        Case{"constraint_at_1e9_s1_20.poly", 5, 5, "constraint_at_1e9_s1_20_constraints.poly"}}) {
+    SCOPED_TRACE(c.file);
+    Options options;
+    if (c.constraints) options.constraints = {read_input(dir + c.constraints)};
+    const Domain domain = Domain::from_file(dir + c.file, options);
+    const MeshResult r = mesh_of(domain, c.surface, c.all);  // throws if the checker refuses the mesh
+    EXPECT_TRUE(r.stats.check.valid());
+    EXPECT_EQ(r.stats.check.unfollowed_constraints, 0u);
+  }
+}
+
 }  // namespace
 }  // namespace mixquad

@@ -101,14 +101,13 @@ class ChainFaces {
     std::size_t begin, end;  // its outgoing half-edges: outgoing_[begin .. end)
   };
 
-  // Half-edge h runs along chain h / 2, forwards for even h. Its first point, the point after
-  // it, and its last point.
+  // Half-edge h runs along chain h / 2, forwards for even h. Its first point, and the point
+  // after it.
   std::uint32_t tail_point(std::uint32_t h) const {
     const std::size_t k = h / 2;
     return h % 2 == 0 ? chains_.offset[k] : chains_.offset[k + 1] - 1;
   }
   std::uint32_t second_point(std::uint32_t h) const { return h % 2 == 0 ? tail_point(h) + 1 : tail_point(h) - 1; }
-  std::uint32_t head_point(std::uint32_t h) const { return tail_point(h ^ 1u); }
   static bool in_domain(int face, const std::vector<char>& included) { return face >= 0 && included[face]; }
 
   // Outgoing half-edges of each junction, counter-clockwise from the +x direction: exact

@@ -17,6 +17,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "core/odd_counts.hpp"
 #include "geometry/box_predicates.hpp"
 #include "geometry/chain_faces.hpp"
 #include "geometry/geometry.hpp"
@@ -87,12 +88,19 @@ class CgalGeometry final : public Geometry {
   template <class Visit>
   void for_each_crossing(const Point_2& p, Visit visit) const;
   // Per loop, whether p lies inside it (crossing parity).
-  std::vector<std::pair<std::uint32_t, int>> loops_around(const Point_2& p) const;
+  std::vector<std::uint32_t> loops_around(const Point_2& p) const;
   bool on_boundary(const Point_2& p) const;
   int segment_file_number(const InputPolylines& input, std::uint32_t s) const;
   int segment_line(const InputPolylines& input, std::uint32_t s) const;
   // Whether working segment s came from a --constraint file.
   bool is_constraint_edge(std::uint32_t s) const;
+  // Whether working loop k is a chain with two ends.
+  bool is_open_chain(std::uint32_t k) const { return next_[loop_offset_[k + 1] - 1] == kChainEnd; }
+  // Hole point h, refused on the boundary.
+  Point_2 hole_point(const InputPolylines& input, std::size_t h) const;
+  // Per face of the chains' graph, its group: the faces a constraint parts are one, and -1 for
+  // those joined to the outside; `groups` is their number.
+  std::vector<int> group_faces(const ChainFaces<K>& faces, int& groups) const;
   // "segments 3 and 7", or for named rings "the edges from <vertex> and <vertex>".
   std::string segment_pair_name(const InputPolylines& input, std::uint32_t s, std::uint32_t t) const;
 
@@ -218,8 +226,7 @@ void CgalGeometry<K>::check_intersections(const InputPolylines& input) const {
       if (!bad) continue;
       std::ostringstream msg;
       const std::uint32_t ls = loop_of_[s], lt = loop_of_[t];
-      const bool chains = next_[loop_offset_[ls + 1] - 1] == kChainEnd || next_[loop_offset_[lt + 1] - 1] == kChainEnd;
-      if (chains) {
+      if (is_open_chain(ls) || is_open_chain(lt)) {
         // Chains have no loop to name, and a constraint's edges are in a file of their own.
         msg << "the edges from " << input.vertex_pair_name(input_vertex_[s], input_vertex_[t]) << " cross or touch";
         const std::uint32_t in_constraint = is_constraint_edge(s) ? s : is_constraint_edge(t) ? t : kChainEnd;
@@ -278,18 +285,10 @@ void CgalGeometry<K>::for_each_crossing(const Point_2& p, Visit visit) const {
 }
 
 template <class K>
-std::vector<std::pair<std::uint32_t, int>> CgalGeometry<K>::loops_around(const Point_2& p) const {
-  std::vector<std::pair<std::uint32_t, int>> parity;  // (loop, crossings)
-  for_each_crossing(p, [&](std::uint32_t s) { parity.emplace_back(loop_of_[s], 1); });
-  std::sort(parity.begin(), parity.end());
-  std::vector<std::pair<std::uint32_t, int>> inside;
-  for (std::size_t i = 0; i < parity.size();) {
-    std::size_t j = i;
-    while (j < parity.size() && parity[j].first == parity[i].first) ++j;
-    if ((j - i) % 2 == 1) inside.emplace_back(parity[i].first, 1);
-    i = j;
-  }
-  return inside;
+std::vector<std::uint32_t> CgalGeometry<K>::loops_around(const Point_2& p) const {
+  std::vector<std::uint32_t> crossed;  // a loop per crossing
+  for_each_crossing(p, [&](std::uint32_t s) { crossed.push_back(loop_of_[s]); });
+  return odd_counts(std::move(crossed));
 }
 
 template <class K>
@@ -299,10 +298,8 @@ typename CgalGeometry<K>::LoopNesting CgalGeometry<K>::nest_loops() const {
   std::vector<std::vector<std::uint32_t>> around(n);
   for (std::size_t k = 0; k < n; ++k) {
     // Loops neither cross nor touch, so one vertex tells whether the loop is inside another.
-    for (const auto& [loop, unused] : loops_around(pts_[loop_offset_[k]])) {
-      (void)unused;
+    for (const std::uint32_t loop : loops_around(pts_[loop_offset_[k]]))
       if (loop != k) around[k].push_back(loop);
-    }
     nesting.depth[k] = static_cast<int>(around[k].size());
   }
   for (std::size_t k = 0; k < n; ++k)
@@ -344,11 +341,7 @@ std::vector<char> CgalGeometry<K>::included_faces(const InputPolylines& input,
   // Triangle's rule: a hole point removes the face it lies in, whatever the nesting.
   std::fill(included.begin(), included.end(), 1);
   for (std::size_t h = 0; h < input.holes.size(); ++h) {
-    const Point_2 p(input.holes[h].x, input.holes[h].y);
-    if (on_boundary(p))
-      throw InputError(input.file, input.hole_line[h],
-                       "hole point " + std::to_string(h + input.index_base) + " lies on the boundary");
-    const int innermost = innermost_loop(p, nesting.depth);
+    const int innermost = innermost_loop(hole_point(input, h), nesting.depth);
     if (innermost >= 0) included[innermost] = 0;
   }
   return included;
@@ -427,7 +420,7 @@ template <class K>
 void CgalGeometry<K>::append_loop(const InputPolylines& input, std::uint32_t k, bool reverse, Boundary& b,
                                   std::vector<Point_2>& pts) const {
   const std::uint32_t first = loop_offset_[k], last = loop_offset_[k + 1];
-  const bool open = next_[last - 1] == kChainEnd;
+  const bool open = is_open_chain(k);
   const auto id = static_cast<std::uint32_t>(b.num_loops());
   const auto base = static_cast<std::uint32_t>(b.points.size());
   for (std::uint32_t i = 0; i < last - first; ++i) {
@@ -464,6 +457,34 @@ std::vector<int> CgalGeometry<K>::named_faces(const InputPolylines& input, const
 }
 
 template <class K>
+typename CgalGeometry<K>::Point_2 CgalGeometry<K>::hole_point(const InputPolylines& input, std::size_t h) const {
+  const Point_2 p(input.holes[h].x, input.holes[h].y);
+  if (on_boundary(p))
+    throw InputError(input.file, input.hole_line[h],
+                     "hole point " + std::to_string(h + input.index_base) + " lies on the boundary");
+  return p;
+}
+
+// Constraints part no face: the faces on their two sides are one group, and a group holding
+// the outside is not domain.
+template <class K>
+std::vector<int> CgalGeometry<K>::group_faces(const ChainFaces<K>& faces, int& groups) const {
+  const int nf = faces.num_faces();
+  DisjointSets joined(static_cast<std::size_t>(nf) + 1);  // face f is f + 1, the outside 0
+  for (std::uint32_t k = 0; k + 1 < loop_offset_.size(); ++k)
+    if (is_constraint_edge(loop_offset_[k])) joined.unite(faces.left_face(k) + 1, faces.right_face(k) + 1);
+  std::vector<int> group_of_root(static_cast<std::size_t>(nf) + 1, -1), group(nf, -1);
+  groups = 0;
+  for (int f = 0; f < nf; ++f) {
+    const std::uint32_t root = joined.find(f + 1);
+    if (root == joined.find(0)) continue;
+    if (group_of_root[root] < 0) group_of_root[root] = groups++;
+    group[f] = group_of_root[root];
+  }
+  return group;
+}
+
+template <class K>
 void CgalGeometry<K>::adopt_boundary(Boundary b, std::vector<Point_2> pts) {
   pts_ = std::move(pts);
   next_ = b.next;
@@ -486,13 +507,12 @@ void CgalGeometry<K>::mark_features(Boundary& b, const FeatureAngles& features) 
     b.ymin = std::min(b.ymin, v.y);
     b.ymax = std::max(b.ymax, v.y);
     b.first_copy[i] = i;
-    const std::uint32_t prev = b.previous(i);
     // A chain's ends are junctions: always kept.
-    if (prev == kChainEnd || b.next[i] == kChainEnd) {
+    if (b.is_chain_end(i)) {
       b.is_feature[i] = 1;
       continue;
     }
-    const Point2 &p = b.points[prev], &q = b.points[b.next[i]];
+    const Point2 &p = b.points[b.previous(i)], &q = b.points[b.next[i]];
     const double ux = v.x - p.x, uy = v.y - p.y, wx = q.x - v.x, wy = q.y - v.y;
     const double turn = std::atan2(ux * wy - uy * wx, ux * wx + uy * wy) * 180.0 / M_PI;
     const double angle = 180.0 - turn;  // interior angle on the left (either side of an interface)
@@ -501,7 +521,7 @@ void CgalGeometry<K>::mark_features(Boundary& b, const FeatureAngles& features) 
   // The copies of a junction point to the first (chain ends are few: sorted by input vertex).
   std::vector<std::pair<std::uint32_t, std::uint32_t>> ends;
   for (std::uint32_t i = 0; i < b.points.size(); ++i)
-    if (b.previous(i) == kChainEnd || b.next[i] == kChainEnd) ends.emplace_back(b.input_vertex[i], i);
+    if (b.is_chain_end(i)) ends.emplace_back(b.input_vertex[i], i);
   std::sort(ends.begin(), ends.end());
   for (std::size_t k = 1; k < ends.size(); ++k)
     if (ends[k].first == ends[k - 1].first) b.first_copy[ends[k].second] = b.first_copy[ends[k - 1].second];
@@ -517,20 +537,9 @@ void CgalGeometry<K>::build_chain_boundary(const InputPolylines& input, const Fe
   const ChainSet<K> chains{pts_, next_, loop_offset_, input_vertex_};
   auto crossings = [this](const Point_2& p, auto visit) { this->for_each_crossing(p, visit); };
   const ChainFaces<K> faces(chains, crossings);
-  // Constraints part no face: the faces on their two sides are one (a group), and a group
-  // holding the outside is not domain.
   const int nf = faces.num_faces();
-  DisjointSets joined(static_cast<std::size_t>(nf) + 1);  // face f is f + 1, the outside 0
-  for (std::uint32_t k = 0; k < chains.num_chains(); ++k)
-    if (is_constraint_edge(loop_offset_[k])) joined.unite(faces.left_face(k) + 1, faces.right_face(k) + 1);
-  std::vector<int> group_of_root(static_cast<std::size_t>(nf) + 1, -1), group(nf, -1);
   int groups = 0;
-  for (int f = 0; f < nf; ++f) {
-    const std::uint32_t root = joined.find(f + 1);
-    if (root == joined.find(0)) continue;
-    if (group_of_root[root] < 0) group_of_root[root] = groups++;
-    group[f] = group_of_root[root];
-  }
+  const std::vector<int> group = group_faces(faces, groups);
   auto group_at = [&](int face) { return face < 0 ? -1 : group[face]; };
   std::vector<char> included(groups, input.holes.empty() ? 0 : 1);
   const std::vector<int> named = named_faces(input, faces);
@@ -553,11 +562,7 @@ void CgalGeometry<K>::build_chain_boundary(const InputPolylines& input, const Fe
     }
   }
   for (std::size_t h = 0; h < input.holes.size(); ++h) {
-    const Point_2 p(input.holes[h].x, input.holes[h].y);
-    if (on_boundary(p))
-      throw InputError(input.file, input.hole_line[h],
-                       "hole point " + std::to_string(h + input.index_base) + " lies on the boundary");
-    const int g = group_at(faces.face_at(p, crossings));
+    const int g = group_at(faces.face_at(hole_point(input, h), crossings));
     if (g >= 0) included[g] = 0;
   }
   std::vector<char> included_face(nf, 0);
@@ -773,10 +778,8 @@ bool CgalGeometry<K>::meets_convex_polygon(const Point2* polygon, int n, const s
 template <class K>
 int CgalGeometry<K>::innermost_loop(const Point_2& p, const std::vector<int>& depth) const {
   int innermost = -1;
-  for (const auto& [loop, unused] : loops_around(p)) {
-    (void)unused;
+  for (const std::uint32_t loop : loops_around(p))
     if (innermost < 0 || depth[loop] > depth[innermost]) innermost = static_cast<int>(loop);
-  }
   return innermost;
 }
 
@@ -790,14 +793,8 @@ std::int32_t CgalGeometry<K>::region_at(const Point2& p) const {
     sides.push_back(boundary_.left_region[l]);
     if (boundary_.right_region[l] != kNoRegion) sides.push_back(boundary_.right_region[l]);
   });
-  std::sort(sides.begin(), sides.end());
-  for (std::size_t i = 0; i < sides.size();) {
-    std::size_t j = i;
-    while (j < sides.size() && sides[j] == sides[i]) ++j;
-    if ((j - i) % 2 == 1) return sides[i];
-    i = j;
-  }
-  return kNoRegion;
+  const std::vector<std::int32_t> around = odd_counts(std::move(sides));
+  return around.empty() ? kNoRegion : around.front();
 }
 
 }  // namespace mixquad

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/disjoint_sets.hpp"
+#include "core/odd_counts.hpp"
 #include "geometry/geometry.hpp"
 
 namespace mixquad {
@@ -71,7 +72,6 @@ class ChainFaces {
   // touches itself: a domain face in two sectors around it (not merely on both sides of a
   // chain inside it), or domain sectors apart.
   PinchedJunction first_pinch(const std::vector<char>& included) const {
-    PinchedJunction first;
     for (const auto& [w, begin, end] : junctions_) {
       std::vector<int> faces;  // around w, counter-clockwise: the sector after each half-edge
       for (std::size_t i = begin; i < end; ++i) faces.push_back(face_of_cycle_[cycle_of_[outgoing_[i]]]);
@@ -89,9 +89,9 @@ class ChainFaces {
         if (in_domain(f, included)) sorted.push_back(f);
       std::sort(sorted.begin(), sorted.end());
       const bool repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
-      if ((repeated || changes > 2) && w < first.vertex) first = PinchedJunction{w, end - begin};
+      if (repeated || changes > 2) return PinchedJunction{w, end - begin};
     }
-    return first;
+    return PinchedJunction{};
   }
 
  private:
@@ -210,17 +210,11 @@ class ChainFaces {
       hits.push_back(cycle_of_[2 * k]);
       hits.push_back(cycle_of_[2 * k + 1]);
     });
-    std::sort(hits.begin(), hits.end());
     int innermost = -1, around = 0;
-    for (std::size_t i = 0; i < hits.size();) {
-      std::size_t j = i;
-      while (j < hits.size() && hits[j] == hits[i]) ++j;
-      const std::uint32_t c = hits[i];
-      if ((j - i) % 2 == 1 && outer_cycle_[component_of_cycle_[c]] != c) {
-        ++around;
-        if (innermost < 0 || cycle_area_[c] < cycle_area_[innermost]) innermost = static_cast<int>(c);
-      }
-      i = j;
+    for (const std::uint32_t c : odd_counts(std::move(hits))) {
+      if (outer_cycle_[component_of_cycle_[c]] == c) continue;
+      ++around;
+      if (innermost < 0 || cycle_area_[c] < cycle_area_[innermost]) innermost = static_cast<int>(c);
     }
     if (count) *count = around;
     return innermost;

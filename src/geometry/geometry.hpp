@@ -57,15 +57,18 @@ struct Boundary {
 
   std::size_t num_loops() const { return loop_offset.size() - 1; }
   bool is_closed(std::uint32_t loop) const { return next[loop_offset[loop + 1] - 1] != kChainEnd; }
+  // Whether point v starts or ends an open chain (a copy of a junction, or a constraint's end).
+  bool is_chain_end(std::uint32_t v) const { return next[v] == kChainEnd || previous(v) == kChainEnd; }
   bool has_junctions() const { return std::find(next.begin(), next.end(), kChainEnd) != next.end(); }
   bool is_interface(std::uint32_t loop) const { return right_region[loop] != kNoRegion; }
   // A chain with one region on both sides: an internal constraint.
   bool is_constraint(std::uint32_t loop) const { return left_region[loop] == right_region[loop]; }
-  bool has_constraints() const {
-    for (std::uint32_t l = 0; l < num_loops(); ++l)
-      if (is_constraint(l)) return true;
-    return false;
+  std::size_t num_constraints() const {
+    std::size_t n = 0;
+    for (std::uint32_t l = 0; l < num_loops(); ++l) n += is_constraint(l);
+    return n;
   }
+  bool has_constraints() const { return num_constraints() > 0; }
   // The loops the domain lies on one side of: those the mesh's boundary edges must follow.
   std::size_t num_outer_loops() const {
     return static_cast<std::size_t>(std::count(right_region.begin(), right_region.end(), kNoRegion));

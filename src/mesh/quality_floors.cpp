@@ -32,7 +32,7 @@ std::vector<SmallInputAngle> small_input_angles(const Boundary& b) {
   std::vector<std::pair<std::uint32_t, Point2>> junction_neighbours;  // (junction, the chain's next point)
   for (std::uint32_t v = 0; v < b.points.size(); ++v) {
     const std::uint32_t prev = b.previous(v);
-    if (prev == kChainEnd || b.next[v] == kChainEnd) {
+    if (b.is_chain_end(v)) {
       junction_neighbours.emplace_back(b.first_copy[v], b.points[prev == kChainEnd ? b.next[v] : prev]);
       continue;
     }

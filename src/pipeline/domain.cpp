@@ -56,12 +56,7 @@ std::size_t Domain::num_interfaces() const {
 
 bool Domain::has_junctions() const { return impl_->geometry->boundary().has_junctions(); }
 
-std::size_t Domain::num_constraints() const {
-  const Boundary& b = impl_->geometry->boundary();
-  std::size_t n = 0;
-  for (std::uint32_t l = 0; l < b.num_loops(); ++l) n += b.is_constraint(l);
-  return n;
-}
+std::size_t Domain::num_constraints() const { return impl_->geometry->boundary().num_constraints(); }
 
 std::size_t Domain::num_features() const {
   std::size_t n = 0;

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "../test_support.hpp"
+#include "region_meshes.hpp"
 #include "geometry/geometry.hpp"
 #include "mixquad/io.hpp"
 #include "mixquad/mixquad.hpp"
@@ -16,6 +17,9 @@
 
 namespace mixquad {
 namespace {
+
+using test::area_by_label;
+using test::mesh_of;
 
 // An input of points and segments (0-based index pairs), as a .poly file lists them.
 InputPolylines pslg(const std::vector<Point2>& points, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& segments) {
@@ -39,19 +43,6 @@ InputPolylines polyline(const std::vector<Point2>& points) {
 InputPolylines split_square() {
   return pslg({{0, 0}, {4, 0}, {10, 0}, {10, 10}, {4, 10}, {0, 10}},
               {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 5}, {5, 0}, {1, 4}});
-}
-
-MeshResult mesh_of(const Domain& domain, int surface, int all = 0) {
-  Options options;
-  options.surface_level = surface;
-  options.all_level = all;
-  return generate_mesh(domain, options);
-}
-
-std::map<std::int32_t, double> area_by_label(const Mesh& m) {
-  std::map<std::int32_t, double> area;
-  for (std::size_t c = 0; c < m.num_cells(); ++c) area[m.cell_label(c)] += cell_signed_area(m, c);
-  return area;
 }
 
 // The length of the mesh's edges lying along the polyline (both nodes and the midpoint within

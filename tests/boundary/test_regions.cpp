@@ -9,6 +9,7 @@
 #include <set>
 
 #include "../test_support.hpp"
+#include "region_meshes.hpp"
 #include "geometry/geometry.hpp"
 #include "mixquad/mixquad.hpp"
 #include "mixquad/quality.hpp"
@@ -16,29 +17,17 @@
 namespace mixquad {
 namespace {
 
+using test::area_by_label;
 using test::make_input;
+using test::mesh_of;
 using test::square;
 
 std::string regions_dir() { return test::source_dir() + "/data/regions"; }
-
-// Cell areas summed per region label.
-std::map<std::int32_t, double> area_by_label(const Mesh& m) {
-  std::map<std::int32_t, double> area;
-  for (std::size_t c = 0; c < m.num_cells(); ++c) area[m.cell_label(c)] += cell_signed_area(m, c);
-  return area;
-}
 
 std::map<std::int32_t, double> area_by_label(const Domain& d) {
   std::map<std::int32_t, double> area;
   for (const DomainRegion& r : d.regions()) area[r.label] += r.area;
   return area;
-}
-
-MeshResult mesh_of(const Domain& domain, int surface, int all = 0) {
-  Options options;
-  options.surface_level = surface;
-  options.all_level = all;
-  return generate_mesh(domain, options);
 }
 
 TEST(Regions, LonsoHasItsTwoLabelsWithTheirAreasAtEveryLevel) {

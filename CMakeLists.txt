@@ -83,6 +83,7 @@ add_library(mixquad
   src/boundary/chords.cpp
   src/boundary/band_graph.cpp
   src/boundary/boundary_fit.cpp
+  src/allquad/quad_split.cpp
   src/boundary/recombine.cpp
   src/smooth/smooth.cpp
   src/geometry/constrained_triangulation.cpp

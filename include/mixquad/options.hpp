@@ -92,6 +92,9 @@ struct Options {
   int feature_extra_levels = 16;
   int piece_extra_levels = 6;
   BoundaryFitOptions band;
+  // --all-quad: no triangle. The mixed mesh's cells are split into quads (split_into_quads:
+  // n quads from a cell of n nodes, half as wide) and every node is smoothed.
+  bool all_quad = false;
   // Constrained smoothing of the boundary band (boundary nodes slide, features stay).
   bool smooth = true;
   int smoothing_iterations = 10;

@@ -48,6 +48,8 @@ po::options_description describe_options() {
        "geometry kernel: epick (exact predicates), epeck (exact constructions), fast (plain doubles)")
       ("feature-angle", po::value<double>()->value_name("DEG")->default_value(kDefaults.features.max_deg - 180.0),
        "a vertex is a sharp feature when its angle differs from 180 degrees by more than DEG")
+      ("all-quad", po::bool_switch(),
+       "quads only: every element of the mixed mesh split into quads (half as wide), then smoothed")
       ("no-smooth", po::bool_switch(), "skip the constrained smoothing of the boundary band")
       ("staircase", po::bool_switch(), "skip boundary fitting: keep the quadtree's staircase boundary (for inspection)")
       ("check", po::bool_switch(),
@@ -243,6 +245,7 @@ Request parse_command_line(int argc, const char* const* argv) {
   r.options.features = FeatureAngles{180.0 - feature, 180.0 + feature};
   r.options.fit_boundary = !vm["staircase"].as<bool>();
   r.options.smooth = !vm["no-smooth"].as<bool>();
+  r.options.all_quad = vm["all-quad"].as<bool>();
   r.options.verify_predicates = vm["verify-predicates"].as<bool>();
   r.write_svg = vm["svg"].as<bool>();
   r.formats = parse_formats(vm);

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "allquad/quad_split.hpp"
 #include "balance/balance.hpp"
 #include "core/measures.hpp"
 #include "boundary/boundary_fit.hpp"
@@ -64,6 +65,12 @@ class StageClock {
 
 // Band triangle pairs become a quad only if every corner's scaled Jacobian reaches this.
 constexpr double kMinRecombinedQuadJacobian = 0.4;
+
+// Smoothing searches around the nodes whose worst cell is below these (scaled Jacobians): in the
+// mixed mode, a little above the quality floors; in the all-quad mode, corners outside about
+// [50, 130] degrees.
+constexpr double kMixedSearchBelow = 0.55;
+constexpr double kAllQuadSearchBelow = 0.75;
 
 // Debug builds check each stage's promise as it hands over; release builds leave it to the
 // final check.
@@ -199,7 +206,8 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   clock.lap("refine");
   enter("balance");
   balance(tree, geometry);
-  if (tree.size() > options.max_elements) throw_mesh_too_large(options.max_elements);
+  // Every leaf gives at least one element, and four once split into quads.
+  if (tree.size() * (options.all_quad ? 4 : 1) > options.max_elements) throw_mesh_too_large(options.max_elements);
   clock.lap("balance");
   check_invariant([&] { return std::is_sorted(tree.keys.begin(), tree.keys.end()) && is_balanced(tree); }, "balance",
                   "leaves sorted and 2:1 balanced");
@@ -216,11 +224,20 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
     clock.begin("smooth");
     const int iterations = options.smooth ? options.smoothing_iterations : 0;
     smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations,
-           fitted.may_slide_to);
+           kMixedSearchBelow, fitted.may_slide_to);
     recombine_band(fitted.mesh, kMinRecombinedQuadJacobian, constraint_edges(fitted.mesh, geometry));
     smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations,
-           fitted.may_slide_to);
+           kMixedSearchBelow, fitted.may_slide_to);
     clock.lap("smooth");
+    if (options.all_quad) {
+      clock.begin("split into quads");
+      QuadSplit split = split_into_quads(fitted.mesh, fitted.motion, constraint_edges(fitted.mesh, geometry));
+      fitted.mesh = std::move(split.mesh);
+      fitted.motion = std::move(split.motion);
+      smooth(fitted.mesh, geometry.boundary(), fitted.motion, std::vector<char>(fitted.mesh.num_nodes(), 1), iterations,
+             kAllQuadSearchBelow, fitted.may_slide_to);
+      clock.lap("split into quads");
+    }
     if (options.before_check) options.before_check(fitted.mesh);
     return std::move(fitted.mesh);
   };
@@ -233,7 +250,7 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   if (options.fit_boundary) {
     result.mesh = fitted_mesh(options.band);
   } else {
-    result.mesh = std::move(conforming.mesh);
+    result.mesh = options.all_quad ? split_into_quads(conforming.mesh, {}).mesh : std::move(conforming.mesh);
     if (options.before_check) options.before_check(result.mesh);
   }
   if (options.check && !checked(result.mesh)) {

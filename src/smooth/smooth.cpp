@@ -20,6 +20,9 @@ constexpr double kFloor = 0.35;
 // A move must raise the worst quality around the node by this much: smaller gains are
 // creeping that keeps half the band moving sweep after sweep for nothing visible.
 constexpr double kMinGain = 1e-3;
+// No move may leave an edge of the moving node shorter than this fraction of the node's
+// shortest edge when smoothing began.
+constexpr double kMinEdgeRatio = 0.3;
 
 struct NodeCells {
   std::vector<std::uint32_t> offset, cell;
@@ -43,12 +46,35 @@ struct SmoothingState {
   NodeCells nc;
   std::vector<double> quality;       // per cell
   std::vector<double> trial;         // scratch: the cells around the node being moved
+  // Per node: its shortest edge when smoothing began. Angles alone do not see an edge shrink:
+  // a quad whose corner slides into its neighbour keeps fair angles as it turns into a triangle.
+  std::vector<double> start_edge;
+  // Compass search serves the nodes whose worst cell is below this.
+  double search_below;
+  // Per node: the worst quality around it when compass search last failed there (-1: never).
+  std::vector<double> search_failed_at;
 };
 
 double worst_around(const SmoothingState& st, std::uint32_t n) {
   double w = 1.0;
   for (std::uint32_t i = st.nc.offset[n]; i < st.nc.offset[n + 1]; ++i) w = std::min(w, st.quality[st.nc.cell[i]]);
   return w;
+}
+
+// The shortest edge from node n to a neighbour in its cells: the scale of its moves.
+double shortest_edge_at(const Mesh& m, const NodeCells& nc, std::uint32_t n) {
+  double shortest = INFINITY;
+  const Point2 o{m.xy[2 * n], m.xy[2 * n + 1]};
+  for (std::uint32_t i = nc.offset[n]; i < nc.offset[n + 1]; ++i) {
+    const std::size_t c = nc.cell[i], k = m.cell_size(c);
+    const std::uint32_t* v = m.cell_begin(c);
+    for (std::size_t j = 0; j < k; ++j)
+      if (v[j] == n) {
+        for (const std::uint32_t w : {v[(j + 1) % k], v[(j + k - 1) % k]})
+          shortest = std::min(shortest, distance(o, Point2{m.xy[2 * w], m.xy[2 * w + 1]}));
+      }
+  }
+  return shortest;
 }
 
 // A move is kept when the worst cell around the node gets better by kMinGain and no cell falls
@@ -58,12 +84,13 @@ bool improves(const Mesh& m, SmoothingState& st, std::uint32_t n, double worst_b
   double worst = 1.0;
   st.trial.clear();
   for (std::uint32_t i = st.nc.offset[n]; i < st.nc.offset[n + 1]; ++i) {
-    const double q = cell_quality(m, st.nc.cell[i]);
-    if (q < std::min(st.quality[st.nc.cell[i]], kFloor)) return false;
+    const std::uint32_t c = st.nc.cell[i];
+    const double q = cell_quality(m, c);
+    if (q < std::min(st.quality[c], kFloor)) return false;
     worst = std::min(worst, q);
     st.trial.push_back(q);
   }
-  return worst > worst_before + kMinGain;
+  return worst > worst_before + kMinGain && shortest_edge_at(m, st.nc, n) >= kMinEdgeRatio * st.start_edge[n];
 }
 
 // The average of the centroids of the cells around n.
@@ -90,8 +117,65 @@ Point2 onto_piece(const Boundary& b, std::uint32_t ia, std::uint32_t ib, const P
   return point_along(a, e, t);
 }
 
+// Tries node n at p (onto its piece if it slides): kept, with its cells' new qualities, when it
+// improves them (see improves); otherwise n goes back to `old`.
+bool try_position(Mesh& mesh, SmoothingState& st, const Boundary& boundary, const NodeMotion& motion,
+                  const SlideCheck& may_slide_to, std::uint32_t n, Point2 p, const Point2& old, double before) {
+  if (motion.kind == NodeMotion::Kind::Sliding) {
+    p = onto_piece(boundary, motion.a, motion.b, p);
+    if (may_slide_to && !may_slide_to(p, motion)) return false;
+  }
+  mesh.xy[2 * n] = p.x;
+  mesh.xy[2 * n + 1] = p.y;
+  if (improves(mesh, st, n, before)) {
+    for (std::uint32_t i = st.nc.offset[n]; i < st.nc.offset[n + 1]; ++i)
+      st.quality[st.nc.cell[i]] = st.trial[i - st.nc.offset[n]];
+    return true;
+  }
+  mesh.xy[2 * n] = old.x;
+  mesh.xy[2 * n + 1] = old.y;
+  return false;
+}
+
+// Where the centroid target does not help (a worst cell that averaging does not reach), a
+// compass search climbs the worst quality around n: steps in eight directions (two, along its
+// piece, for a sliding node) from a quarter of its shortest edge down to a sixteenth.
+bool compass_search(Mesh& mesh, SmoothingState& st, const Boundary& boundary, const NodeMotion& motion,
+                    const SlideCheck& may_slide_to, std::uint32_t n) {
+  constexpr double kDiagonal = 0.7071067811865476;
+  static const Point2 kFree[8] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1},
+                                  {kDiagonal, kDiagonal}, {-kDiagonal, kDiagonal}, {kDiagonal, -kDiagonal}, {-kDiagonal, -kDiagonal}};
+  Point2 along[2] = {{0, 0}, {0, 0}};
+  if (motion.kind == NodeMotion::Kind::Sliding) {
+    const Point2 &a = boundary.points[motion.a], &b = boundary.points[motion.b];
+    const double length = distance(a, b);
+    along[0] = {(b.x - a.x) / length, (b.y - a.y) / length};
+    along[1] = {-along[0].x, -along[0].y};
+  }
+  const Point2* directions = motion.kind == NodeMotion::Kind::Sliding ? along : kFree;
+  const int num_directions = motion.kind == NodeMotion::Kind::Sliding ? 2 : 8;
+  bool moved = false;
+  double step = 0.25 * shortest_edge_at(mesh, st.nc, n);
+  for (int halvings = 0; halvings < 3; step *= 0.5) {
+    const Point2 old{mesh.xy[2 * n], mesh.xy[2 * n + 1]};
+    bool improved = false;
+    for (int d = 0; d < num_directions && !improved; ++d) {
+      const Point2 p{old.x + step * directions[d].x, old.y + step * directions[d].y};
+      improved = try_position(mesh, st, boundary, motion, may_slide_to, n, p, old, worst_around(st, n));
+    }
+    if (improved) {
+      moved = true;
+      step *= 2.0;  // the same step again
+    } else {
+      ++halvings;
+    }
+    if (worst_around(st, n) >= kGoodEnough) break;
+  }
+  return moved;
+}
+
 // Moves node n towards its target if that improves its cells (see improves), trying a full,
-// a half and a quarter step.
+// a half and a quarter step; then, if none did, by compass search.
 bool try_move(Mesh& mesh, SmoothingState& st, const Boundary& boundary, const NodeMotion& motion,
               const SlideCheck& may_slide_to, std::uint32_t n) {
   const double before = worst_around(st, n);
@@ -99,21 +183,13 @@ bool try_move(Mesh& mesh, SmoothingState& st, const Boundary& boundary, const No
   const Point2 old{mesh.xy[2 * n], mesh.xy[2 * n + 1]};
   const Point2 goal = target(mesh, st.nc, n);
   for (double step : {1.0, 0.5, 0.25}) {
-    Point2 p{old.x + step * (goal.x - old.x), old.y + step * (goal.y - old.y)};
-    if (motion.kind == NodeMotion::Kind::Sliding) {
-      p = onto_piece(boundary, motion.a, motion.b, p);
-      if (may_slide_to && !may_slide_to(p, motion)) continue;
-    }
-    mesh.xy[2 * n] = p.x;
-    mesh.xy[2 * n + 1] = p.y;
-    if (improves(mesh, st, n, before)) {
-      for (std::uint32_t i = st.nc.offset[n]; i < st.nc.offset[n + 1]; ++i)
-        st.quality[st.nc.cell[i]] = st.trial[i - st.nc.offset[n]];
-      return true;
-    }
+    const Point2 p{old.x + step * (goal.x - old.x), old.y + step * (goal.y - old.y)};
+    if (try_position(mesh, st, boundary, motion, may_slide_to, n, p, old, before)) return true;
   }
-  mesh.xy[2 * n] = old.x;
-  mesh.xy[2 * n + 1] = old.y;
+  // A search that failed is tried again only once the worst cell around changed.
+  if (before >= st.search_below || std::abs(before - st.search_failed_at[n]) < kMinGain) return false;
+  if (compass_search(mesh, st, boundary, motion, may_slide_to, n)) return true;
+  st.search_failed_at[n] = before;
   return false;
 }
 
@@ -138,14 +214,18 @@ std::vector<char> nodes_near_band(const Mesh& mesh, int rings) {
 }
 
 SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeMotion>& motion,
-                   const std::vector<char>& active, int iterations, const SlideCheck& may_slide_to) {
+                   const std::vector<char>& active, int iterations, double search_below, const SlideCheck& may_slide_to) {
   // Only cells with an active node are ever looked at.
-  SmoothingState st{node_cells(mesh), std::vector<double>(mesh.num_cells(), 1.0), {}};
+  SmoothingState st{node_cells(mesh), std::vector<double>(mesh.num_cells(), 1.0), {},
+                    std::vector<double>(mesh.num_nodes(), 0.0), search_below,
+                    std::vector<double>(mesh.num_nodes(), -1.0)};
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
     const std::uint32_t* n = mesh.cell_begin(c);
     if (std::any_of(n, n + mesh.cell_size(c), [&](std::uint32_t v) { return active[v] != 0; }))
       st.quality[c] = cell_quality(mesh, c);
   }
+  for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n)
+    if (active[n]) st.start_edge[n] = shortest_edge_at(mesh, st.nc, n);
   const NodeCells& nc = st.nc;
   SmoothStats stats;
   // A node is reconsidered only when something around it moved in the previous sweep.

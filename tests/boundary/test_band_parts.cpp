@@ -114,7 +114,7 @@ double worst_cell(const Mesh& mesh) {
 TEST(Smooth, NeverLowersTheWorstCellAndKeepsBoundaryNodesOnTheirPiece) {
   JitteredGrid g = jittered_grid();
   const double before = worst_cell(g.mesh);
-  const SmoothStats s = smooth(g.mesh, g.boundary, g.motion, std::vector<char>(g.mesh.num_nodes(), 1), 20);
+  const SmoothStats s = smooth(g.mesh, g.boundary, g.motion, std::vector<char>(g.mesh.num_nodes(), 1), 20, 0.55);
   const double after = worst_cell(g.mesh);
   EXPECT_GT(s.moves, 0u);
   EXPECT_GE(after, before);
@@ -139,7 +139,7 @@ TEST(Smooth, SlidingNodesGoOnlyWhereTheGuardAllows) {
     b.next = {1, 0};
     std::vector<NodeMotion> motion(mesh.num_nodes());
     motion[1] = NodeMotion{NodeMotion::Kind::Sliding, 0, 1};
-    smooth(mesh, b, motion, std::vector<char>(mesh.num_nodes(), 1), 20, guard);
+    smooth(mesh, b, motion, std::vector<char>(mesh.num_nodes(), 1), 20, 0.55, guard);
     EXPECT_EQ(mesh.xy[3], 0.0);
     return mesh.xy[2];
   };

@@ -1,0 +1,185 @@
+#include "allquad/quad_split.hpp"
+
+#include <cstdint>
+#include <stdexcept>
+
+#include "core/measures.hpp"
+
+namespace mixquad {
+namespace {
+
+constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+// The mesh's edges, each once, bucketed by its lower node (linear time: a bucket holds the few
+// edges of one node). Slot s of bucket n holds an edge (n, upper[s]); cell_edge_slot gives the
+// slot of each cell's edge k (cell_node position of its first node).
+struct EdgeSlots {
+  std::vector<std::uint32_t> upper;         // kNone: an unused slot
+  std::vector<std::uint8_t> uses;           // cells using the edge
+  std::vector<std::uint32_t> region;        // the first user's region
+  std::vector<char> between_regions;        // two users of different regions
+  std::vector<std::uint32_t> cell_edge_slot;
+};
+
+EdgeSlots edge_slots(const Mesh& mesh) {
+  const std::size_t n_nodes = mesh.num_nodes();
+  auto ends = [&](std::size_t c, std::size_t k, std::uint32_t& lo, std::uint32_t& hi) {
+    const std::uint32_t* n = mesh.cell_begin(c);
+    const std::size_t size = mesh.cell_size(c);
+    lo = std::min(n[k], n[(k + 1) % size]);
+    hi = std::max(n[k], n[(k + 1) % size]);
+  };
+  std::vector<std::uint32_t> offset(n_nodes + 1, 0);
+  std::uint32_t lo = 0, hi = 0;
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c)
+    for (std::size_t k = 0; k < mesh.cell_size(c); ++k) ends(c, k, lo, hi), ++offset[lo + 1];
+  for (std::size_t i = 1; i <= n_nodes; ++i) offset[i] += offset[i - 1];
+  EdgeSlots s;
+  s.upper.assign(mesh.cell_node.size(), kNone);
+  s.uses.assign(mesh.cell_node.size(), 0);
+  s.region.assign(mesh.cell_node.size(), 0);
+  s.between_regions.assign(mesh.cell_node.size(), 0);
+  s.cell_edge_slot.resize(mesh.cell_node.size());
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c)
+    for (std::size_t k = 0; k < mesh.cell_size(c); ++k) {
+      ends(c, k, lo, hi);
+      std::uint32_t slot = offset[lo];
+      while (s.upper[slot] != kNone && s.upper[slot] != hi) ++slot;
+      if (s.upper[slot] == kNone) {
+        s.upper[slot] = hi;
+        s.region[slot] = mesh.cell_region[c];
+      } else if (s.region[slot] != mesh.cell_region[c]) {
+        s.between_regions[slot] = 1;
+      }
+      ++s.uses[slot];
+      s.cell_edge_slot[mesh.cell_offset[c] + k] = slot;
+    }
+  return s;
+}
+
+// The lower node of each slot (the bucket it lies in).
+std::vector<std::uint32_t> slot_lower_nodes(const EdgeSlots& s, const Mesh& mesh) {
+  std::vector<std::uint32_t> lower(s.upper.size(), kNone);
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    const std::uint32_t* n = mesh.cell_begin(c);
+    const std::size_t size = mesh.cell_size(c);
+    for (std::size_t k = 0; k < size; ++k)
+      lower[s.cell_edge_slot[mesh.cell_offset[c] + k]] = std::min(n[k], n[(k + 1) % size]);
+  }
+  return lower;
+}
+
+// How the midpoint of edge (a, b) may move: along the input where the edge lies on it.
+NodeMotion midpoint_motion(const std::vector<NodeMotion>& motion, std::uint32_t a, std::uint32_t b, bool on_input) {
+  if (!on_input) return NodeMotion{NodeMotion::Kind::Free, 0, 0};
+  if (motion[a].kind == NodeMotion::Kind::Sliding) return motion[a];
+  if (motion[b].kind == NodeMotion::Kind::Sliding) return motion[b];
+  return NodeMotion{NodeMotion::Kind::Fixed, 0, 0};
+}
+
+// A constraint edge joins two nodes on the input; asking `kept` of others would cost a
+// geometric query each for nothing.
+bool along_kept_edge(const KeptEdge& kept, const std::vector<NodeMotion>& motion, std::uint32_t a, std::uint32_t b) {
+  if (!kept) return false;
+  if (!motion.empty() && (motion[a].kind == NodeMotion::Kind::Free || motion[b].kind == NodeMotion::Kind::Free))
+    return false;
+  return kept(a, b);
+}
+
+// A quad's corner wider than this is halved by a diagonal before the split: smoothing cannot
+// narrow a corner at a fixed input vertex that is one cell's alone.
+constexpr double kWidestKeptCornerDeg = 140.0;
+constexpr std::size_t kNoCorner = ~std::size_t{0};
+// Cells with more corners are not made (the transition patterns and the band make at most 5).
+constexpr std::size_t kMaxSplitCorners = 16;
+
+struct CellTag {
+  std::uint8_t level;
+  std::uint32_t leaf, region;
+};
+
+Point2 node_point(const Mesh& m, std::uint32_t n) { return Point2{m.xy[2 * n], m.xy[2 * n + 1]}; }
+
+Point2 midpoint_of(const Mesh& m, std::uint32_t a, std::uint32_t b) {
+  return Point2{0.5 * (m.xy[2 * a] + m.xy[2 * b]), 0.5 * (m.xy[2 * a + 1] + m.xy[2 * b + 1])};
+}
+
+std::uint32_t add_free_node(QuadSplit& out, const Point2& p) {
+  if (!out.motion.empty()) out.motion.push_back(NodeMotion{NodeMotion::Kind::Free, 0, 0});
+  return out.mesh.add_node(p.x, p.y);
+}
+
+// The corner of quad n wider than kWidestKeptCornerDeg, if any (the widest).
+std::size_t widest_corner(const Mesh& m, const std::uint32_t* n) {
+  std::size_t widest = kNoCorner;
+  double widest_deg = kWidestKeptCornerDeg;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const double deg = corner_angle_deg(node_point(m, n[k]), node_point(m, n[(k + 1) % 4]), node_point(m, n[(k + 3) % 4]));
+    if (deg > widest_deg) widest = k, widest_deg = deg;
+  }
+  return widest;
+}
+
+// The quads of one polygon (corners n, counter-clockwise; mids[k] the node halving its edge
+// from corner k to k + 1) through a new node at its centre.
+void add_polygon_quads(QuadSplit& out, const std::uint32_t* n, const std::uint32_t* mids, std::size_t size,
+                       const CellTag& tag) {
+  Point2 centre{0, 0};
+  for (std::size_t k = 0; k < size; ++k) {
+    centre.x += out.mesh.xy[2 * n[k]] / double(size);
+    centre.y += out.mesh.xy[2 * n[k] + 1] / double(size);
+  }
+  const std::uint32_t o = add_free_node(out, centre);
+  for (std::size_t k = 0; k < size; ++k) {
+    // Corner k, the midpoint of its outgoing edge, the centre, the midpoint of its incoming one.
+    const std::uint32_t quad[4] = {n[k], mids[k], o, mids[(k + size - 1) % size]};
+    out.mesh.add_cell(quad, quad + 4, tag.level, tag.leaf, tag.region);
+  }
+}
+
+}  // namespace
+
+QuadSplit split_into_quads(const Mesh& mesh, const std::vector<NodeMotion>& motion, const KeptEdge& kept) {
+  const EdgeSlots slots = edge_slots(mesh);
+  const std::vector<std::uint32_t> lower = slot_lower_nodes(slots, mesh);
+  QuadSplit out;
+  Mesh& m = out.mesh;
+  m.region_label = mesh.region_label;
+  m.xy = mesh.xy;
+  if (!motion.empty()) out.motion = motion;
+  std::vector<std::uint32_t> midpoint(slots.upper.size(), kNone);
+  for (std::size_t s = 0; s < slots.upper.size(); ++s) {
+    if (slots.upper[s] == kNone) continue;
+    const std::uint32_t a = lower[s], b = slots.upper[s];
+    const Point2 p = midpoint_of(mesh, a, b);
+    midpoint[s] = m.add_node(p.x, p.y);
+    if (motion.empty()) continue;
+    const bool on_input = slots.uses[s] == 1 || slots.between_regions[s] || along_kept_edge(kept, motion, a, b);
+    out.motion.push_back(midpoint_motion(motion, a, b, on_input));
+  }
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    const std::uint32_t* n = mesh.cell_begin(c);
+    const std::uint32_t* edge_slot = slots.cell_edge_slot.data() + mesh.cell_offset[c];
+    const std::size_t size = mesh.cell_size(c);
+    if (size > kMaxSplitCorners) throw std::logic_error("split_into_quads: a cell of more than 16 corners");
+    std::uint32_t mids[kMaxSplitCorners];
+    for (std::size_t k = 0; k < size; ++k) mids[k] = midpoint[edge_slot[k]];
+    const CellTag tag{mesh.cell_level[c], mesh.cell_leaf[c], mesh.cell_region[c]};
+    const std::size_t wide = size == 4 ? widest_corner(mesh, n) : kNoCorner;
+    if (wide == kNoCorner) {
+      add_polygon_quads(out, n, mids, size, tag);
+      continue;
+    }
+    // The diagonal from the wide corner halves its angle: two triangles, six quads.
+    const std::uint32_t j = n[wide], far = n[(wide + 2) % 4];
+    const std::uint32_t diagonal = add_free_node(out, midpoint_of(mesh, j, far));
+    const std::uint32_t first[3] = {j, n[(wide + 1) % 4], far}, second[3] = {far, n[(wide + 3) % 4], j};
+    const std::uint32_t first_mids[3] = {mids[wide], mids[(wide + 1) % 4], diagonal};
+    const std::uint32_t second_mids[3] = {mids[(wide + 2) % 4], mids[(wide + 3) % 4], diagonal};
+    add_polygon_quads(out, first, first_mids, 3, tag);
+    add_polygon_quads(out, second, second_mids, 3, tag);
+  }
+  return out;
+}
+
+}  // namespace mixquad

@@ -87,22 +87,31 @@ MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance = 0);
 // input's own features are closer.
 MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Domain& domain);
 
-// The quality floors boundary fitting guarantees: every quad's scaled Jacobian at least
-// kFloorQuadJacobian; every corner angle at least kFloorAngleDeg, except in an input angle
-// below 2 kFloorAngleDeg (a corner inside the triangle an input vertex makes with its two
-// neighbours), where it must reach half of that input angle.
-constexpr double kFloorQuadJacobian = 0.3;
-constexpr double kFloorAngleDeg = 15.0;
+// The quality floors a meshing mode guarantees: every corner angle at least min_angle_deg, and
+// every quad corner's sine at least min_quad_jacobian (the quad's scaled Jacobian: its corners
+// lie within [asin J, 180 - asin J] degrees). Inside an input angle below small_input_angle_deg
+// (a corner in the triangle an input vertex makes with its two neighbours) the floors are half
+// of that input angle and its sine.
+struct QualityFloors {
+  double min_angle_deg;
+  double min_quad_jacobian;
+  double small_input_angle_deg;
+};
+// Quad-dominant meshes.
+constexpr QualityFloors kMixedFloors{15.0, 0.3, 30.0};
+// --all-quad meshes: corners within [40, 140] degrees.
+constexpr QualityFloors kAllQuadFloors{40.0, 0.6427876096865393, 40.0};
 
 struct QualityFloorReport {
   std::size_t low_jacobian_quads = 0;
   std::size_t small_angle_cells = 0;
   double worst_quad_jacobian = 1.0;
   double worst_angle_deg = 180.0;  // smallest corner angle that was not excused
+  QualityFloors floors{};          // the floors checked
   bool met() const { return low_jacobian_quads == 0 && small_angle_cells == 0; }
   std::string problems() const;  // one line, empty when met
 };
 
-QualityFloorReport check_quality_floors(const Mesh& mesh, const Domain& domain);
+QualityFloorReport check_quality_floors(const Mesh& mesh, const Domain& domain, const QualityFloors& floors);
 
 }  // namespace mixquad

@@ -1,6 +1,7 @@
 #include "allquad/quad_split.hpp"
 
 #include <cstdint>
+#include <tuple>
 #include <stdexcept>
 
 #include "core/measures.hpp"
@@ -16,7 +17,7 @@ constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 struct EdgeSlots {
   std::vector<std::uint32_t> upper;         // kNone: an unused slot
   std::vector<std::uint8_t> uses;           // cells using the edge
-  std::vector<std::uint32_t> region;        // the first user's region
+  std::vector<std::uint32_t> first_cell, second_cell;  // its users (kNone: none)
   std::vector<char> between_regions;        // two users of different regions
   std::vector<std::uint32_t> cell_edge_slot;
 };
@@ -37,7 +38,8 @@ EdgeSlots edge_slots(const Mesh& mesh) {
   EdgeSlots s;
   s.upper.assign(mesh.cell_node.size(), kNone);
   s.uses.assign(mesh.cell_node.size(), 0);
-  s.region.assign(mesh.cell_node.size(), 0);
+  s.first_cell.assign(mesh.cell_node.size(), kNone);
+  s.second_cell.assign(mesh.cell_node.size(), kNone);
   s.between_regions.assign(mesh.cell_node.size(), 0);
   s.cell_edge_slot.resize(mesh.cell_node.size());
   for (std::size_t c = 0; c < mesh.num_cells(); ++c)
@@ -47,9 +49,10 @@ EdgeSlots edge_slots(const Mesh& mesh) {
       while (s.upper[slot] != kNone && s.upper[slot] != hi) ++slot;
       if (s.upper[slot] == kNone) {
         s.upper[slot] = hi;
-        s.region[slot] = mesh.cell_region[c];
-      } else if (s.region[slot] != mesh.cell_region[c]) {
-        s.between_regions[slot] = 1;
+        s.first_cell[slot] = static_cast<std::uint32_t>(c);
+      } else {
+        s.second_cell[slot] = static_cast<std::uint32_t>(c);
+        s.between_regions[slot] |= mesh.cell_region[s.first_cell[slot]] != mesh.cell_region[c];
       }
       ++s.uses[slot];
       s.cell_edge_slot[mesh.cell_offset[c] + k] = slot;
@@ -69,11 +72,108 @@ std::vector<std::uint32_t> slot_lower_nodes(const EdgeSlots& s, const Mesh& mesh
   return lower;
 }
 
+// A boundary vertex whose angle its cells share at less than this each is crowded: the split
+// gives it one quad per cell, and smoothing cannot open their corners.
+constexpr double kCrowdedDeg = 45.0;
+// Merged cells are convex, with corners of at least this sine (20 degrees), and small enough
+// for their split to stay fair (a hexagon's centre has six 60-degree corners).
+constexpr double kMinMergedSine = 0.34202014332566866;
+constexpr std::size_t kMaxMergedCorners = 6;
+
+// The corner sums and cell counts of the nodes.
+struct NodeFans {
+  std::vector<double> angle_deg;
+  std::vector<std::uint32_t> cells;
+};
+
+NodeFans node_fans(const Mesh& m) {
+  NodeFans f{std::vector<double>(m.num_nodes(), 0.0), std::vector<std::uint32_t>(m.num_nodes(), 0)};
+  for (std::size_t c = 0; c < m.num_cells(); ++c) {
+    const std::uint32_t* n = m.cell_begin(c);
+    const std::size_t k = m.cell_size(c);
+    for (std::size_t i = 0; i < k; ++i) {
+      const Point2 o{m.xy[2 * n[i]], m.xy[2 * n[i] + 1]};
+      f.angle_deg[n[i]] += corner_angle_deg(o, Point2{m.xy[2 * n[(i + 1) % k]], m.xy[2 * n[(i + 1) % k] + 1]},
+                                            Point2{m.xy[2 * n[(i + k - 1) % k]], m.xy[2 * n[(i + k - 1) % k] + 1]});
+      ++f.cells[n[i]];
+    }
+  }
+  return f;
+}
+
+// The union of cells c and d across their edge from v to w (c walks it v -> w, d w -> v),
+// counter-clockwise from w: c's nodes from w round to v, then d's from v round to before w.
+std::vector<std::uint32_t> merged_polygon(const Mesh& m, std::size_t c, std::size_t d, std::uint32_t v, std::uint32_t w) {
+  std::vector<std::uint32_t> out;
+  for (const auto& [cell, from, to] : {std::tuple{c, w, v}, std::tuple{d, v, w}}) {
+    const std::uint32_t* n = m.cell_begin(cell);
+    const std::size_t k = m.cell_size(cell);
+    std::size_t start = 0;
+    while (n[start] != from) ++start;
+    for (std::size_t i = start; n[i % k] != to; ++i) out.push_back(n[i % k]);
+  }
+  return out;
+}
+
+// Merges pairs of cells crowding a boundary vertex (kCrowdedDeg) across an edge from it that
+// is not on the input, where their union is a fair convex polygon; each cell merges once.
+// Nodes on an interface are left alone (their cells are two regions' fans).
+Mesh merge_crowded_corners(const Mesh& mesh, const EdgeSlots& slots, const std::vector<std::uint32_t>& lower,
+                           const KeptEdge& kept) {
+  std::vector<char> boundary(mesh.num_nodes(), 0);
+  for (std::size_t s = 0; s < slots.upper.size(); ++s) {
+    if (slots.upper[s] == kNone) continue;
+    const char mark = slots.between_regions[s] ? 2 : slots.uses[s] == 1 ? 1 : 0;
+    for (const std::uint32_t n : {lower[s], slots.upper[s]}) boundary[n] = std::max(boundary[n], mark);
+  }
+  NodeFans fans = node_fans(mesh);
+  std::vector<std::uint32_t> partner(mesh.num_cells(), kNone);
+  std::vector<std::vector<std::uint32_t>> merged;
+  std::vector<std::uint32_t> merged_of(mesh.num_cells(), kNone);
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    const std::uint32_t* n = mesh.cell_begin(c);
+    const std::size_t k = mesh.cell_size(c);
+    for (std::size_t i = 0; i < k && partner[c] == kNone; ++i) {
+      const std::uint32_t v = n[i], w = n[(i + 1) % k];
+      if (boundary[v] != 1 || fans.cells[v] < 2 || fans.angle_deg[v] >= kCrowdedDeg * fans.cells[v]) continue;
+      const std::uint32_t s = slots.cell_edge_slot[mesh.cell_offset[c] + i];
+      if (slots.uses[s] != 2 || slots.between_regions[s] || (kept && kept(v, w))) continue;
+      const std::uint32_t d = slots.first_cell[s] == c ? slots.second_cell[s] : slots.first_cell[s];
+      if (partner[d] != kNone) continue;
+      std::vector<std::uint32_t> polygon = merged_polygon(mesh, c, d, v, w);
+      if (polygon.size() > kMaxMergedCorners ||
+          worst_corner_sine(mesh.xy.data(), polygon.data(), polygon.size()) < kMinMergedSine)
+        continue;
+      partner[c] = d, partner[d] = static_cast<std::uint32_t>(c);
+      merged_of[c] = static_cast<std::uint32_t>(merged.size());
+      merged.push_back(std::move(polygon));
+      --fans.cells[v], --fans.cells[w];
+    }
+  }
+  if (merged.empty()) return mesh;
+  Mesh out;
+  out.xy = mesh.xy;
+  out.region_label = mesh.region_label;
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    if (partner[c] == kNone) {
+      out.add_cell(mesh.cell_begin(c), mesh.cell_begin(c) + mesh.cell_size(c), mesh.cell_level[c], mesh.cell_leaf[c],
+                   mesh.cell_region[c]);
+    } else if (merged_of[c] != kNone) {
+      const std::vector<std::uint32_t>& polygon = merged[merged_of[c]];
+      out.add_cell(polygon.begin(), polygon.end(), mesh.cell_level[c], mesh.cell_leaf[c], mesh.cell_region[c]);
+    }
+  }
+  return out;
+}
+
 // How the midpoint of edge (a, b) may move: along the input where the edge lies on it.
-NodeMotion midpoint_motion(const std::vector<NodeMotion>& motion, std::uint32_t a, std::uint32_t b, bool on_input) {
+NodeMotion midpoint_motion(const std::vector<NodeMotion>& motion, std::uint32_t a, std::uint32_t b, bool on_input,
+                           const MotionBetween& motion_between) {
   if (!on_input) return NodeMotion{NodeMotion::Kind::Free, 0, 0};
   if (motion[a].kind == NodeMotion::Kind::Sliding) return motion[a];
   if (motion[b].kind == NodeMotion::Kind::Sliding) return motion[b];
+  const std::uint32_t i = motion[a].vertex, j = motion[b].vertex;
+  if (motion_between && i != NodeMotion::kNoVertex && j != NodeMotion::kNoVertex) return motion_between(i, j);
   return NodeMotion{NodeMotion::Kind::Fixed, 0, 0};
 }
 
@@ -139,7 +239,9 @@ void add_polygon_quads(QuadSplit& out, const std::uint32_t* n, const std::uint32
 
 }  // namespace
 
-QuadSplit split_into_quads(const Mesh& mesh, const std::vector<NodeMotion>& motion, const KeptEdge& kept) {
+QuadSplit split_into_quads(const Mesh& mixed, const std::vector<NodeMotion>& motion, const KeptEdge& kept,
+                           const MotionBetween& motion_between) {
+  const Mesh mesh = merge_crowded_corners(mixed, edge_slots(mixed), slot_lower_nodes(edge_slots(mixed), mixed), kept);
   const EdgeSlots slots = edge_slots(mesh);
   const std::vector<std::uint32_t> lower = slot_lower_nodes(slots, mesh);
   QuadSplit out;
@@ -155,7 +257,7 @@ QuadSplit split_into_quads(const Mesh& mesh, const std::vector<NodeMotion>& moti
     midpoint[s] = m.add_node(p.x, p.y);
     if (motion.empty()) continue;
     const bool on_input = slots.uses[s] == 1 || slots.between_regions[s] || along_kept_edge(kept, motion, a, b);
-    out.motion.push_back(midpoint_motion(motion, a, b, on_input));
+    out.motion.push_back(midpoint_motion(motion, a, b, on_input, motion_between));
   }
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
     const std::uint32_t* n = mesh.cell_begin(c);

@@ -234,7 +234,8 @@ BandGraph build_band_graph(const Mesh& m, const Quadtree& tree, const Geometry& 
   BandGraph graph;
   for (const Point2& p : b.points) graph.points.push_back(TriangulationPoint{p});
   graph.mesh_node.assign(b.points.size(), kNone);
-  graph.motion.assign(b.points.size(), NodeMotion{NodeMotion::Kind::Fixed, 0, 0});
+  graph.motion.resize(b.points.size());
+  for (std::uint32_t v = 0; v < b.points.size(); ++v) graph.motion[v] = NodeMotion{NodeMotion::Kind::Fixed, 0, 0, v};
   std::vector<std::uint32_t> point_of_node(m.num_nodes(), kNone);
   std::vector<std::uint32_t> core_boundary_nodes;
   for (const auto& e : core_edges)

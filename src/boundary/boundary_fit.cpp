@@ -220,6 +220,12 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
   fitted.may_slide_to = [guard](const Point2& p, const NodeMotion& motion) {
     return guard->walls.clear_of_other_walls(p, guard->chords.chord[motion.a]);
   };
+  fitted.motion_between = [guard](std::uint32_t i, std::uint32_t j) {
+    const Chords& c = guard->chords;
+    if (c.kept[i] && c.chord_end[i] == j) return NodeMotion{NodeMotion::Kind::Sliding, i, j};
+    if (c.kept[j] && c.chord_end[j] == i) return NodeMotion{NodeMotion::Kind::Sliding, j, i};
+    return NodeMotion{NodeMotion::Kind::Fixed, 0, 0};
+  };
   return fitted;
 }
 

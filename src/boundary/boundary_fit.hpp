@@ -35,6 +35,7 @@ struct FittedMesh {
   // the band keeps for the points it constructs (Walls::clear_of_other_walls). Sliding into a
   // taper would otherwise bring a node within the checker's tolerance of the other wall.
   SlideCheck may_slide_to;
+  MotionBetween motion_between;
   std::size_t core_cells = 0;
   std::size_t boundary_points_added = 0;  // projections and splits on the input segments
 };

@@ -9,6 +9,6 @@
 namespace mixquad {
 
 MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& geometry);
-QualityFloorReport check_quality_floors(const Mesh& mesh, const Geometry& geometry);
+QualityFloorReport check_quality_floors(const Mesh& mesh, const Geometry& geometry, const QualityFloors& floors);
 
 }  // namespace mixquad

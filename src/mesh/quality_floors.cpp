@@ -14,8 +14,8 @@
 namespace mixquad {
 namespace {
 
-// The wedge of an input vertex whose angle on a domain side is below twice the floor: the
-// triangle it makes with its two neighbours, and that angle.
+// The wedge of an input vertex whose angle on a domain side is small (below the floors'
+// small_input_angle_deg): the triangle it makes with its two neighbours, and that angle.
 struct SmallInputAngle {
   Point2 vertex, prev, next;
   double angle_deg;
@@ -27,7 +27,7 @@ double turn_deg(const Point2& o, const Point2& n, const Point2& p) {
   return std::fmod(angle * 180.0 / M_PI + 720.0, 360.0);
 }
 
-std::vector<SmallInputAngle> small_input_angles(const Boundary& b) {
+std::vector<SmallInputAngle> small_input_angles(const Boundary& b, double small_deg) {
   std::vector<SmallInputAngle> out;
   std::vector<std::pair<std::uint32_t, Point2>> junction_neighbours;  // (junction, the chain's next point)
   for (std::uint32_t v = 0; v < b.points.size(); ++v) {
@@ -40,9 +40,9 @@ std::vector<SmallInputAngle> small_input_angles(const Boundary& b) {
     // The domain lies left of every loop: its angle at v turns counter-clockwise from the
     // outgoing edge to the incoming one.
     const double angle = turn_deg(o, n, p);
-    if (angle < 2 * kFloorAngleDeg) out.push_back({o, p, n, angle});
+    if (angle < small_deg) out.push_back({o, p, n, angle});
     // An interface has a region on its right too, where the angle is the rest of the turn.
-    if (b.is_interface(b.loop[v]) && 360.0 - angle < 2 * kFloorAngleDeg) out.push_back({o, n, p, 360.0 - angle});
+    if (b.is_interface(b.loop[v]) && 360.0 - angle < small_deg) out.push_back({o, n, p, 360.0 - angle});
   }
   // At a junction, the angles between neighbouring chains (some may lie outside the domain:
   // excusing a corner there excuses nothing).
@@ -59,7 +59,7 @@ std::vector<SmallInputAngle> small_input_angles(const Boundary& b) {
       const Point2& n = junction_neighbours[k].second;
       const Point2& p = junction_neighbours[k + 1 < j ? k + 1 : i].second;
       const double angle = turn_deg(o, n, p);
-      if (angle < 2 * kFloorAngleDeg) out.push_back({o, p, n, angle});
+      if (angle < small_deg) out.push_back({o, p, n, angle});
     }
     i = j;
   }
@@ -80,46 +80,57 @@ bool in_wedge(const SmallInputAngle& w, const Point2& p) {
          cross(w.prev, w.vertex, p) >= -tolerance;
 }
 
-// The floor for a corner at p: half the smallest input angle whose wedge holds p, else the
-// global floor.
-double angle_floor_at(const std::vector<SmallInputAngle>& wedges, const Point2& p) {
-  double floor = kFloorAngleDeg;
+// The angle floor for a corner at p: half the smallest input angle whose wedge holds p, else
+// `floor`.
+double angle_floor_at(const std::vector<SmallInputAngle>& wedges, const Point2& p, double floor) {
   for (const SmallInputAngle& w : wedges)
     if (0.5 * w.angle_deg < floor && in_wedge(w, p)) floor = 0.5 * w.angle_deg;
   return floor;
 }
+
+double sine_deg(double deg) { return std::sin(deg * M_PI / 180.0); }
 
 }  // namespace
 
 std::string QualityFloorReport::problems() const {
   std::ostringstream s;
   if (low_jacobian_quads)
-    s << low_jacobian_quads << " quads below scaled Jacobian " << kFloorQuadJacobian << " (worst " << worst_quad_jacobian << ") ";
-  if (small_angle_cells) s << small_angle_cells << " cells with an angle below the floor (worst " << worst_angle_deg << " deg)";
+    s << low_jacobian_quads << " quads below scaled Jacobian " << floors.min_quad_jacobian << " (worst " << worst_quad_jacobian << ") ";
+  if (small_angle_cells)
+    s << small_angle_cells << " cells with an angle below " << floors.min_angle_deg << " deg (worst " << worst_angle_deg << " deg)";
   return s.str();
 }
 
-QualityFloorReport check_quality_floors(const Mesh& mesh, const Geometry& geometry) {
-  const std::vector<SmallInputAngle> wedges = small_input_angles(geometry.boundary());
+QualityFloorReport check_quality_floors(const Mesh& mesh, const Geometry& geometry, const QualityFloors& floors) {
+  const std::vector<SmallInputAngle> wedges = small_input_angles(geometry.boundary(), floors.small_input_angle_deg);
   QualityFloorReport r;
+  r.floors = floors;
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
-    if (mesh.cell_type(c) == CellType::Quad) {
-      const double sj = cell_scaled_jacobian(mesh, c);
-      r.worst_quad_jacobian = std::min(r.worst_quad_jacobian, sj);
-      if (sj < kFloorQuadJacobian) ++r.low_jacobian_quads;
-    }
     const std::uint32_t* n = mesh.cell_begin(c);
     const std::size_t k = mesh.cell_size(c);
+    const bool quad = k == 4;
     auto at = [&](std::size_t j) { return Point2{mesh.xy[2 * n[j % k]], mesh.xy[2 * n[j % k] + 1]}; };
-    bool small = false;
+    bool small = false, low = false;
     for (std::size_t i = 0; i < k; ++i) {
       const Point2 o = at(i);
       const double angle = corner_angle_deg(o, at(i + 1), at(i + k - 1));
-      if (angle >= kFloorAngleDeg || angle >= angle_floor_at(wedges, o)) continue;
-      small = true;
-      r.worst_angle_deg = std::min(r.worst_angle_deg, angle);
+      const double sine = sine_deg(angle);
+      const bool angle_met = angle >= floors.min_angle_deg;
+      const bool sine_met = !quad || sine >= floors.min_quad_jacobian;
+      if (angle_met && sine_met) continue;
+      // Excused inside a small input angle, down to its own floors.
+      const double floor = angle_floor_at(wedges, o, floors.min_angle_deg);
+      if (!angle_met && angle < floor) {
+        small = true;
+        r.worst_angle_deg = std::min(r.worst_angle_deg, angle);
+      }
+      if (!sine_met && sine < std::min(floors.min_quad_jacobian, sine_deg(floor))) {
+        low = true;
+        r.worst_quad_jacobian = std::min(r.worst_quad_jacobian, sine);
+      }
     }
-    if (small) ++r.small_angle_cells;
+    r.small_angle_cells += small;
+    r.low_jacobian_quads += low;
   }
   return r;
 }

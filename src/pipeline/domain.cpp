@@ -69,8 +69,8 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Domain& domain) {
   return check_fitted_mesh(mesh, domain.geometry());
 }
 
-QualityFloorReport check_quality_floors(const Mesh& mesh, const Domain& domain) {
-  return check_quality_floors(mesh, domain.geometry());
+QualityFloorReport check_quality_floors(const Mesh& mesh, const Domain& domain, const QualityFloors& floors) {
+  return check_quality_floors(mesh, domain.geometry(), floors);
 }
 
 }  // namespace mixquad

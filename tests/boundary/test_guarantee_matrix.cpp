@@ -3,8 +3,10 @@
 // alone and with -a 1..4, gives a mesh the library checker accepts: oriented, conforming,
 // closed boundary with one loop per input loop, boundary nodes on the polyline, every sharp
 // feature a node, nothing outside, the domain's area; and the quality floors
-// (check_quality_floors: quads' scaled Jacobian >= 0.3, angles >= 15 degrees except in small
-// input angles); and at least 30 % quads in every mesh. It prints the quad share per input.
+// (check_quality_floors: kMixedFloors, quads' scaled Jacobian >= 0.3, angles >= 15 degrees except
+// in small input angles) with at least 30 % quads in every mesh; and with --all-quad, quads
+// only, within kAllQuadFloors (corners in [40, 140] degrees except in input angles under 40).
+// It prints the quad share per input.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -39,18 +41,19 @@ std::vector<std::string> inputs() {
   return files;
 }
 
-class GuaranteeMatrix : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(GuaranteeMatrix, EveryLevelGivesAValidFittedMesh) {
-  const std::string& file = GetParam();
+// Meshes `file` at every level of the matrix, in the mode `all_quad` says, and checks each mesh
+// and the mode's floors; returns the smallest quad share of a mesh and prints the total's.
+double check_every_level(const std::string& file, bool all_quad) {
   Options options;
+  options.all_quad = all_quad;
   const Domain domain = Domain::from_file(file, options);
   std::size_t cells = 0, quads = 0;
   double worst_share = 1.0;
   for (const Config& c : configs()) {
     // The 100k-vertex outline is as fine as its vertices at any level; two levels suffice.
     if (file.find("100k") != std::string::npos && c.surface != 1 && c.surface != 8) continue;
-    SCOPED_TRACE(file + " -a " + std::to_string(c.all) + " -s " + std::to_string(c.surface));
+    SCOPED_TRACE(file + " -a " + std::to_string(c.all) + " -s " + std::to_string(c.surface) +
+                 (all_quad ? " --all-quad" : ""));
     options.all_level = c.all;
     options.surface_level = c.surface;
     const MeshResult r = generate_mesh(domain, options);
@@ -58,17 +61,27 @@ TEST_P(GuaranteeMatrix, EveryLevelGivesAValidFittedMesh) {
     EXPECT_TRUE(check.valid()) << check.problems();
     const QualityReport q = quality_report(r.mesh);
     EXPECT_GT(q.min_jacobian, 0.0);
-    const QualityFloorReport floors = check_quality_floors(r.mesh, domain);
+    const QualityFloorReport floors = check_quality_floors(r.mesh, domain, all_quad ? kAllQuadFloors : kMixedFloors);
     EXPECT_TRUE(floors.met()) << floors.problems();
     cells += r.mesh.num_cells();
     quads += q.quads;
     worst_share = std::min(worst_share, double(q.quads) / double(r.mesh.num_cells()));
   }
-  std::printf("%s: %zu cells, %.1f %% quads, worst mesh %.1f %%\n", file.c_str(), cells, 100.0 * quads / cells,
-              100.0 * worst_share);
+  std::printf("%s%s: %zu cells, %.1f %% quads, worst mesh %.1f %%\n", file.c_str(), all_quad ? " (all-quad)" : "",
+              cells, 100.0 * quads / cells, 100.0 * worst_share);
+  return worst_share;
+}
+
+class GuaranteeMatrix : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GuaranteeMatrix, EveryLevelGivesAValidFittedMesh) {
   // Quad-dominant: no mesh of the matrix below 30 % quads (the reference's -s meshes have
   // 26-56 %).
-  EXPECT_GE(worst_share, 0.3);
+  EXPECT_GE(check_every_level(GetParam(), false), 0.3);
+}
+
+TEST_P(GuaranteeMatrix, EveryLevelGivesAValidAllQuadMesh) {
+  EXPECT_EQ(check_every_level(GetParam(), true), 1.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Inputs, GuaranteeMatrix, ::testing::ValuesIn(inputs()),

@@ -97,10 +97,12 @@ struct QualityFloors {
   double min_quad_jacobian;
   double small_input_angle_deg;
 };
-// Quad-dominant meshes.
+// Every fitted mesh meets these (the guarantee matrix asserts them in both modes).
 constexpr QualityFloors kMixedFloors{15.0, 0.3, 30.0};
-// --all-quad meshes: corners within [40, 140] degrees.
+// The all-quad mode's target, corners within [40, 140] degrees: most meshes meet it (the
+// guarantee matrix counts them), not yet all.
 constexpr QualityFloors kAllQuadFloors{40.0, 0.6427876096865393, 40.0};
+inline const QualityFloors& floors_of_mode(bool all_quad) { return all_quad ? kAllQuadFloors : kMixedFloors; }
 
 struct QualityFloorReport {
   std::size_t low_jacobian_quads = 0;

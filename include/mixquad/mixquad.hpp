@@ -110,6 +110,7 @@ struct RunOutcome {
   std::string status = "ok";
   std::string error;
   std::optional<MeshCheckReport> check;    // empty when the mesh was not checked
+  std::optional<QualityFloorReport> floors;  // the mode's floors, for fitted meshes
   const MeshResult* result = nullptr;      // null when the run failed
 };
 

@@ -123,6 +123,13 @@ void reverse_first_cell(mixquad::Mesh& mesh) {
   std::reverse(mesh.cell_node.begin() + mesh.cell_offset[0], mesh.cell_node.begin() + mesh.cell_offset[1]);
 }
 
+// The mode's quality floors (check_quality_floors) and whether the mesh meets them.
+void print_floors(const mixquad::QualityFloorReport& r) {
+  std::printf("floors    every angle >= %g deg, quad corners' sines >= %.3f (halved inside input angles under %g deg): %s\n",
+              r.floors.min_angle_deg, r.floors.min_quad_jacobian, r.floors.small_input_angle_deg,
+              r.met() ? "met" : r.problems().c_str());
+}
+
 // Meshes and writes; errors propagate to main. `outcome` learns what --report-json needs.
 int run(const mixquad::cli::Request& request, mixquad::RunOutcome& outcome, mixquad::MeshResult& result) {
   if (access(directory_of(request.output_base).c_str(), W_OK) != 0) {
@@ -146,6 +153,8 @@ int run(const mixquad::cli::Request& request, mixquad::RunOutcome& outcome, mixq
   for (const std::string& w : result.stats.warnings) std::cerr << "mixquad: warning: " << request.input << ": " << w << "\n";
   outcome.result = &result;
   if (options.check) outcome.check = result.stats.check;
+  if (options.fit_boundary && (request.report || !request.report_json.empty()))
+    outcome.floors = mixquad::check_quality_floors(result.mesh, domain, mixquad::floors_of_mode(options.all_quad));
   std::vector<std::string> written;
   const mixquad::CellQualityData quality =
       request.quality ? mixquad::compute_cell_quality(result.mesh) : mixquad::CellQualityData{};
@@ -169,6 +178,7 @@ int run(const mixquad::cli::Request& request, mixquad::RunOutcome& outcome, mixq
   if (request.report) {
     std::fputs(mixquad::format_quality_report(mixquad::quality_report(result.mesh)).c_str(), stdout);
     if (result.mesh.has_regions()) std::fputs(mixquad::format_region_report(result.mesh).c_str(), stdout);
+    if (outcome.floors) print_floors(*outcome.floors);
   }
   return 0;
 }

@@ -57,8 +57,8 @@ inline double worst_corner_sine(const double* xy, const std::uint32_t* nodes, st
 
 // The scaled Jacobian: the smallest corner sine, triangles scaled by 1 / sin 60 (Verdict), so
 // that squares and equilateral triangles score 1 and inverted or degenerate cells <= 0.
+constexpr double kOneOverSin60 = 1.1547005383792515;
 inline double scaled_jacobian(const double* xy, const std::uint32_t* nodes, std::size_t n) {
-  constexpr double kOneOverSin60 = 1.1547005383792515;
   const double sine = worst_corner_sine(xy, nodes, n);
   return n == 3 ? sine * kOneOverSin60 : sine;
 }

@@ -70,6 +70,15 @@ std::string quality_json(const QualityReport& q) {
          "}, \"scaled_jacobian_histogram\": {\"bin_width\": 0.1, \"counts\": " + list(q.jacobian_histogram) + "}}";
 }
 
+std::string floors_json(const QualityFloorReport& r) {
+  return "{\"met\": " + std::string(r.met() ? "true" : "false") + ", \"min_angle_deg\": " +
+         number(r.floors.min_angle_deg) + ", \"min_quad_jacobian\": " + number(r.floors.min_quad_jacobian) +
+         ", \"small_input_angle_deg\": " + number(r.floors.small_input_angle_deg) +
+         ", \"small_angle_cells\": " + number(r.small_angle_cells) + ", \"low_jacobian_quads\": " +
+         number(r.low_jacobian_quads) + ", \"worst_angle_deg\": " + number(r.worst_angle_deg) +
+         ", \"worst_quad_jacobian\": " + number(r.worst_quad_jacobian) + "}";
+}
+
 }  // namespace
 
 std::string run_report_json(const std::string& input, const RunOutcome& outcome) {
@@ -83,6 +92,7 @@ std::string run_report_json(const std::string& input, const RunOutcome& outcome)
     s += ",\n  \"leaves\": " + number(st.leaves) + ",\n  \"max_level\": " + std::to_string(st.max_level);
     const Mesh& mesh = outcome.result->mesh;
     s += ",\n  \"quality\": " + quality_json(quality_report(mesh));
+    s += ",\n  \"floors\": " + (outcome.floors ? floors_json(*outcome.floors) : std::string("null"));
     // Per region label (labels in increasing order): the same summary over its cells.
     const std::vector<LabelQuality> by_label = quality_by_label(mesh);
     s += ",\n  \"regions\": [";

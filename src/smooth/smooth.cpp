@@ -20,6 +20,8 @@ constexpr double kFloor = 0.35;
 // A move must raise the worst quality around the node by this much: smaller gains are
 // creeping that keeps half the band moving sweep after sweep for nothing visible.
 constexpr double kMinGain = 1e-3;
+// The sine of a sharp corner (40 degrees; or 140).
+constexpr double kSharpSine = 0.6427876096865393;
 // No move may leave an edge of the moving node shorter than this fraction of the node's
 // shortest edge when smoothing began.
 constexpr double kMinEdgeRatio = 0.3;
@@ -53,7 +55,28 @@ struct SmoothingState {
   double search_below;
   // Per node: the worst quality around it when compass search last failed there (-1: never).
   std::vector<double> search_failed_at;
+  // Per corner (cell_node position): its sine when smoothing began, and whether it is a sharp
+  // corner no move opens (pinned_corner).
+  std::vector<double> start_sine;
+  std::vector<char> pinned_corner;
 };
+
+// A cell's quality as smoothing sees it: its worst corner sine (triangles scaled as in
+// scaled_jacobian), but a pinned corner counts only once moves made it worse than it began. A
+// pinned corner is sharp (its sine below kSharpSine), at a fixed node, and both its edges go
+// to nodes that stay on the input: along the input's own edges, so no move opens it, and
+// counting it would stop every node around it from improving the rest of its cells.
+double smoothing_quality(const Mesh& m, const SmoothingState& st, std::size_t c) {
+  const std::uint32_t* n = m.cell_begin(c);
+  const std::size_t k = m.cell_size(c);
+  double worst = 1.0;
+  for (std::size_t i = 0; i < k; ++i) {
+    const double sine = corner_sine(&m.xy[2 * n[i]], &m.xy[2 * n[(i + 1) % k]], &m.xy[2 * n[(i + k - 1) % k]]);
+    if (st.pinned_corner[m.cell_offset[c] + i] && sine >= st.start_sine[m.cell_offset[c] + i]) continue;
+    worst = std::min(worst, sine);
+  }
+  return k == 3 ? worst * kOneOverSin60 : worst;
+}
 
 double worst_around(const SmoothingState& st, std::uint32_t n) {
   double w = 1.0;
@@ -85,7 +108,7 @@ bool improves(const Mesh& m, SmoothingState& st, std::uint32_t n, double worst_b
   st.trial.clear();
   for (std::uint32_t i = st.nc.offset[n]; i < st.nc.offset[n + 1]; ++i) {
     const std::uint32_t c = st.nc.cell[i];
-    const double q = cell_quality(m, c);
+    const double q = smoothing_quality(m, st, c);
     if (q < std::min(st.quality[c], kFloor)) return false;
     worst = std::min(worst, q);
     st.trial.push_back(q);
@@ -218,11 +241,21 @@ SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeM
   // Only cells with an active node are ever looked at.
   SmoothingState st{node_cells(mesh), std::vector<double>(mesh.num_cells(), 1.0), {},
                     std::vector<double>(mesh.num_nodes(), 0.0), search_below,
-                    std::vector<double>(mesh.num_nodes(), -1.0)};
+                    std::vector<double>(mesh.num_nodes(), -1.0), std::vector<double>(mesh.cell_node.size(), 0.0),
+                    std::vector<char>(mesh.cell_node.size(), 0)};
+  auto on_input = [&](std::uint32_t v) { return motion[v].kind != NodeMotion::Kind::Free; };
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
     const std::uint32_t* n = mesh.cell_begin(c);
-    if (std::any_of(n, n + mesh.cell_size(c), [&](std::uint32_t v) { return active[v] != 0; }))
-      st.quality[c] = cell_quality(mesh, c);
+    const std::size_t k = mesh.cell_size(c);
+    if (std::none_of(n, n + k, [&](std::uint32_t v) { return active[v] != 0; })) continue;
+    for (std::size_t i = 0; i < k; ++i) {
+      const std::uint32_t next = n[(i + 1) % k], prev = n[(i + k - 1) % k];
+      const double sine = corner_sine(&mesh.xy[2 * n[i]], &mesh.xy[2 * next], &mesh.xy[2 * prev]);
+      st.start_sine[mesh.cell_offset[c] + i] = sine;
+      st.pinned_corner[mesh.cell_offset[c] + i] =
+          sine < kSharpSine && motion[n[i]].kind == NodeMotion::Kind::Fixed && on_input(next) && on_input(prev);
+    }
+    st.quality[c] = smoothing_quality(mesh, st, c);
   }
   for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n)
     if (active[n]) st.start_edge[n] = shortest_edge_at(mesh, st.nc, n);

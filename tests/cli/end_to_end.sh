@@ -5,7 +5,8 @@
 #    (MIXQUAD_BAD_INPUT_MS, 1000; a sanitized build may need more) with one line on stderr
 #    naming the file, and writes no output (bad_clockwise_outer may instead be accepted with a
 #    warning); the shared bad_inputs.py contract checker agrees, where ../shared is present.
-# 2. Every bundled and shared corpus input meshes at -s 2 and at -a 1 -s 5 with exit 0 and
+# 2. Every bundled and shared corpus input meshes at -s 2, at -a 1 -s 5 and at -s 3 --all-quad
+#    (quads only, by meshcheck.py's count) with exit 0 and
 #    passes the library checker (--check), and the independent checker
 #    (shared/tools/meshcheck.py, where /usr/bin/python3 has numpy) finds it valid: no inverted
 #    element, conforming, closed boundary, coverage, boundary fidelity, features, inside.
@@ -65,7 +66,7 @@ fi
 for f in "$src"/data/*.poly "$shared"/data/corpus/*.poly; do
   [ -f "$f" ] || continue
   name=$(basename "$f")
-  for levels in "-s 2" "-a 1 -s 5"; do
+  for levels in "-s 2" "-a 1 -s 5" "-s 3 --all-quad"; do
     # shellcheck disable=SC2086
     if ! timeout 120 "$bin" -p "$f" $levels -u "$tmp/mesh" -v --check --quiet 2>"$tmp/stderr"; then
       fail "$name $levels" "mixquad failed: $(tail -n 1 "$tmp/stderr")"; continue
@@ -73,6 +74,9 @@ for f in "$src"/data/*.poly "$shared"/data/corpus/*.poly; do
     if [ $have_checker -eq 1 ] &&
        ! /usr/bin/python3 "$shared/tools/meshcheck.py" "$tmp/mesh.vtk" --input "$f" >"$tmp/report" 2>&1; then
       fail "$name $levels" "$(tail -n 1 "$tmp/report" | grep -oE 'failed=.*')"; continue
+    fi
+    if [ $have_checker -eq 1 ] && [ "${levels#*--all-quad}" != "$levels" ] && ! grep -q "quad_frac=1.000 " "$tmp/report"; then
+      fail "$name $levels" "not quads only: $(grep -oE 'quad_frac=[0-9.]+' "$tmp/report")"; continue
     fi
     passed=$((passed + 1))
   done

@@ -41,6 +41,7 @@ def blocks(mesh):
     ("box.poly", ["-a", "3", "-s", "6"], {"all": 3, "surface": 6}),
     ("square_with_hole.off", ["-s", "4", "--kernel", "epeck", "--no-smooth"],
      {"surface": 4, "kernel": "epeck", "smooth": False}),
+    ("a.poly", ["-s", "4", "--all-quad"], {"surface": 4, "all_quad": True}),
 ])
 def test_same_mesh_as_the_command_line(tmp_path, name, flags, options):
     m = mixquad.mesh(DATA / name, **options)
@@ -51,6 +52,16 @@ def test_same_mesh_as_the_command_line(tmp_path, name, flags, options):
     assert np.array_equal(m.triangles, cli_cells.get("triangle", np.empty((0, 3))))
     assert np.array_equal(m.quads, cli_cells["quad"])
     assert m.stats["quads"] == len(m.quads) and m.stats["triangles"] == len(m.triangles)
+
+
+def test_all_quad_meshes_have_no_triangle_and_keep_the_area():
+    # lonso.poly's two regions: the split and smoothing keep each region's area exactly.
+    m = mixquad.mesh(DATA / "regions" / "lonso.poly", surface=4, all_quad=True)
+    assert len(m.triangles) == 0 and len(m.quads) > 0
+    labels, areas = m.cell_data["region"], cell_areas(m)
+    assert areas.min() > 0
+    assert areas[labels == 2].sum() == pytest.approx(2.5, rel=1e-12)
+    assert areas[labels == 1].sum() == pytest.approx(5.5, rel=1e-12)
 
 
 def test_arrays_with_nesting_or_hole_points_mesh_like_the_file():

@@ -198,22 +198,29 @@ bool compass_search(Mesh& mesh, SmoothingState& st, const Boundary& boundary, co
 }
 
 // Moves node n towards its target if that improves its cells (see improves), trying a full,
-// a half and a quarter step; then, if none did, by compass search.
+// a half and a quarter step; then, while its worst cell is below search_below, by compass
+// search.
 bool try_move(Mesh& mesh, SmoothingState& st, const Boundary& boundary, const NodeMotion& motion,
               const SlideCheck& may_slide_to, std::uint32_t n) {
   const double before = worst_around(st, n);
   if (before >= kGoodEnough) return false;
   const Point2 old{mesh.xy[2 * n], mesh.xy[2 * n + 1]};
   const Point2 goal = target(mesh, st.nc, n);
-  for (double step : {1.0, 0.5, 0.25}) {
-    const Point2 p{old.x + step * (goal.x - old.x), old.y + step * (goal.y - old.y)};
-    if (try_position(mesh, st, boundary, motion, may_slide_to, n, p, old, before)) return true;
-  }
-  // A search that failed is tried again only once the worst cell around changed.
-  if (before >= st.search_below || std::abs(before - st.search_failed_at[n]) < kMinGain) return false;
+  bool moved = false;
+  for (double step : {1.0, 0.5, 0.25})
+    if (try_position(mesh, st, boundary, motion, may_slide_to, n,
+                     Point2{old.x + step * (goal.x - old.x), old.y + step * (goal.y - old.y)}, old, before)) {
+      moved = true;
+      break;
+    }
+  // The search goes on from there: centroid moves can creep by a few thousandths a sweep for
+  // all the sweeps there are. One that failed is tried again only once the worst cell around
+  // changed.
+  const double now = worst_around(st, n);
+  if (now >= st.search_below || std::abs(now - st.search_failed_at[n]) < kMinGain) return moved;
   if (compass_search(mesh, st, boundary, motion, may_slide_to, n)) return true;
-  st.search_failed_at[n] = before;
-  return false;
+  st.search_failed_at[n] = now;
+  return moved;
 }
 
 }  // namespace

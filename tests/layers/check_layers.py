@@ -19,6 +19,7 @@ LAYERS = [
     ["quadtree"],             # leaves on the lattice, their classification
     ["mesh"],                 # the mesh's edges and the checker
     ["refine"], ["balance"], ["conform"], ["boundary"], ["smooth"],
+    ["allquad"],              # the mixed mesh split into quads
     ["pipeline"],             # the stages in order, Domain, the run report
     ["cli"],                  # the command line's options and its main
     ["python"],               # the Python module, over the command line's options

@@ -71,7 +71,7 @@ def meshcheck_report(vtk, poly, by_face, tmp, timeout):
     import check_regions  # shapely and meshio: needed for multi-region cases only
     reports = list(check_regions.judge_regions(vtk, poly, MESHCHECK, tmp).values())
     merged = {"criteria": {k: all(r["criteria"][k] for r in reports) for k in reports[0]["criteria"]},
-              "elements": {"quad": sum(r["elements"]["quad"] for r in reports)}, "quality": {}}
+              "elements": {k: sum(r["elements"][k] for r in reports) for k in ("quad", "tri")}, "quality": {}}
     for key in ("min_angle", "quad_scaled_jacobian_min"):
         values = [r["quality"].get(key) for r in reports if r["quality"].get(key) is not None]
         merged["quality"][key] = min(values) if values else None
@@ -144,6 +144,8 @@ def judge(binary, case_id, family, loops, note, seeds, opts, args):
         except Exception as e:  # a checker that cannot judge is a failure to look at
             return keep(poly, case_id, family, opts, f"meshcheck failed: {e}", seconds, args)
         problems = [k for k, v in rep["criteria"].items() if not v]
+        if "--all-quad" in opts.split() and rep["elements"]["tri"]:
+            problems.append(f"{rep['elements']['tri']} triangles in an all-quad mesh")
         if constraints:
             problems += constraint_problems(base + ".vtk", loops.constraints)
         floors = []
@@ -180,6 +182,7 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--families", default=",".join(families.FAMILIES))
+    ap.add_argument("--extra", default="", help="options added to every case's (--extra=--all-quad: quads only, checked)")
     ap.add_argument("--keep", help="copy failing inputs into this folder")
     ap.add_argument("--timeout", type=float, default=120)
     ap.add_argument("--case", type=int, help="run only this case number (to repeat a failure)")
@@ -197,6 +200,7 @@ def main():
 
     def one(i):
         family, loops, note, seeds, opts = make_case(args.seed, i, names)
+        opts = f"{opts} {args.extra}".strip()
         case_id = f"{family}_s{args.seed}_{i}"
         result = judge(args.binary, case_id, family, loops, note, seeds, opts, args)
         result.update(case=i, note=note, opts=opts, vertices=len(loops.points) if isinstance(loops, families.Pslg) else sum(len(l) for l in loops))

@@ -2,9 +2,11 @@
 
 #include <cstdint>
 #include <tuple>
+#include <utility>
 #include <stdexcept>
 
 #include "core/measures.hpp"
+#include "geometry/geometry.hpp"
 
 namespace mixquad {
 namespace {
@@ -166,15 +168,32 @@ Mesh merge_crowded_corners(const Mesh& mesh, const EdgeSlots& slots, const std::
   return out;
 }
 
-// How the midpoint of edge (a, b) may move: along the input where the edge lies on it.
+// Whether a node moving as `m` lies on the chord a sliding node moves on.
+bool on_chord_of(const NodeMotion& m, const NodeMotion& sliding) {
+  if (m.kind == NodeMotion::Kind::Sliding) return m.a == sliding.a;
+  return m.kind == NodeMotion::Kind::Fixed && (m.vertex == sliding.a || m.vertex == sliding.b);
+}
+
+// How the midpoint of edge (a, b) may move: along the input's chord where both ends lie on it.
+// An edge on the mesh's boundary may also cut across a spike's tip too thin for any cell, its
+// ends on two chords: its midpoint stays where it is.
 NodeMotion midpoint_motion(const std::vector<NodeMotion>& motion, std::uint32_t a, std::uint32_t b, bool on_input,
                            const MotionBetween& motion_between) {
   if (!on_input) return NodeMotion{NodeMotion::Kind::Free, 0, 0};
-  if (motion[a].kind == NodeMotion::Kind::Sliding) return motion[a];
-  if (motion[b].kind == NodeMotion::Kind::Sliding) return motion[b];
+  for (const auto& [end, other] : {std::pair{a, b}, std::pair{b, a}})
+    if (motion[end].kind == NodeMotion::Kind::Sliding)
+      return on_chord_of(motion[other], motion[end]) ? motion[end] : NodeMotion{NodeMotion::Kind::Fixed, 0, 0};
   const std::uint32_t i = motion[a].vertex, j = motion[b].vertex;
   if (motion_between && i != NodeMotion::kNoVertex && j != NodeMotion::kNoVertex) return motion_between(i, j);
   return NodeMotion{NodeMotion::Kind::Fixed, 0, 0};
+}
+
+// The point of a sliding node's chord nearest p, constructed as smoothing and the band construct
+// theirs: the midpoint of two ends half an ulp off the chord can be an ulp off, outside.
+Point2 onto_chord(const Boundary& boundary, const NodeMotion& sliding, const Point2& p) {
+  const Point2 &a = boundary.points[sliding.a], &b = boundary.points[sliding.b];
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return point_along(a, b, ((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy));
 }
 
 // A constraint edge joins two nodes on the input; asking `kept` of others would cost a
@@ -239,8 +258,8 @@ void add_polygon_quads(QuadSplit& out, const std::uint32_t* n, const std::uint32
 
 }  // namespace
 
-QuadSplit split_into_quads(const Mesh& mixed, const std::vector<NodeMotion>& motion, const KeptEdge& kept,
-                           const MotionBetween& motion_between) {
+QuadSplit split_into_quads(const Mesh& mixed, const std::vector<NodeMotion>& motion, const Boundary* boundary,
+                           const KeptEdge& kept, const MotionBetween& motion_between) {
   const Mesh mesh = merge_crowded_corners(mixed, edge_slots(mixed), slot_lower_nodes(edge_slots(mixed), mixed), kept);
   const EdgeSlots slots = edge_slots(mesh);
   const std::vector<std::uint32_t> lower = slot_lower_nodes(slots, mesh);
@@ -253,11 +272,13 @@ QuadSplit split_into_quads(const Mesh& mixed, const std::vector<NodeMotion>& mot
   for (std::size_t s = 0; s < slots.upper.size(); ++s) {
     if (slots.upper[s] == kNone) continue;
     const std::uint32_t a = lower[s], b = slots.upper[s];
-    const Point2 p = midpoint_of(mesh, a, b);
+    Point2 p = midpoint_of(mesh, a, b);
+    if (!motion.empty()) {
+      const bool on_input = slots.uses[s] == 1 || slots.between_regions[s] || along_kept_edge(kept, motion, a, b);
+      out.motion.push_back(midpoint_motion(motion, a, b, on_input, motion_between));
+      if (boundary && out.motion.back().kind == NodeMotion::Kind::Sliding) p = onto_chord(*boundary, out.motion.back(), p);
+    }
     midpoint[s] = m.add_node(p.x, p.y);
-    if (motion.empty()) continue;
-    const bool on_input = slots.uses[s] == 1 || slots.between_regions[s] || along_kept_edge(kept, motion, a, b);
-    out.motion.push_back(midpoint_motion(motion, a, b, on_input, motion_between));
   }
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
     const std::uint32_t* n = mesh.cell_begin(c);

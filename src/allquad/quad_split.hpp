@@ -8,6 +8,7 @@
 
 #include "boundary/recombine.hpp"
 #include "core/node_motion.hpp"
+#include "geometry/geometry.hpp"
 #include "mixquad/mesh.hpp"
 
 namespace mixquad {
@@ -19,10 +20,10 @@ struct QuadSplit {
 
 // Splits every cell of `mesh`. Node i of the mesh stays node i. A midpoint of an edge on the
 // input (on the mesh's boundary, between two regions, or along a kept edge: a constraint)
-// slides on the chord of an end that slides, or as motion_between says between two fixed
-// input vertices, and is fixed otherwise; every other new node is free. Each new cell keeps its
-// parent's level, leaf and region.
-QuadSplit split_into_quads(const Mesh& mesh, const std::vector<NodeMotion>& motion, const KeptEdge& kept = {},
-                           const MotionBetween& motion_between = {});
+// slides on the chord both its ends lie on (placed on it, with `boundary`'s points), or as
+// motion_between says between two fixed input vertices, and is fixed otherwise; every other new
+// node is free. Each new cell keeps its parent's level, leaf and region.
+QuadSplit split_into_quads(const Mesh& mesh, const std::vector<NodeMotion>& motion, const Boundary* boundary = nullptr,
+                           const KeptEdge& kept = {}, const MotionBetween& motion_between = {});
 
 }  // namespace mixquad

@@ -231,8 +231,8 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
     clock.lap("smooth");
     if (options.all_quad) {
       clock.begin("split into quads");
-      QuadSplit split = split_into_quads(fitted.mesh, fitted.motion, constraint_edges(fitted.mesh, geometry),
-                                         fitted.motion_between);
+      QuadSplit split = split_into_quads(fitted.mesh, fitted.motion, &geometry.boundary(),
+                                         constraint_edges(fitted.mesh, geometry), fitted.motion_between);
       fitted.mesh = std::move(split.mesh);
       fitted.motion = std::move(split.motion);
       smooth(fitted.mesh, geometry.boundary(), fitted.motion, std::vector<char>(fitted.mesh.num_nodes(), 1), iterations,

@@ -154,8 +154,10 @@ def judge(binary, case_id, family, loops, note, seeds, opts, args):
         if q["min_angle"] is not None and q["min_angle"] < floor - 1e-9:
             floors.append(f"min_angle {q['min_angle']:.3g} < {floor:.3g}")
         sj = q.get("quad_scaled_jacobian_min")
-        if rep["elements"]["quad"] and sj is not None and sj < 0.3:
-            floors.append(f"quad SJ {sj:.3f} < 0.3")
+        # All-quad meshes have a quad in every sharp input corner: its floor is the angle's.
+        sj_floor = min(0.3, math.sin(math.radians(floor))) if "--all-quad" in opts.split() else 0.3
+        if rep["elements"]["quad"] and sj is not None and sj < sj_floor:
+            floors.append(f"quad SJ {sj:.3f} < {sj_floor:.3g}")
         if problems or (floors and not args.validity_only):
             return keep(poly, case_id, family, opts, "; ".join(problems + floors), seconds, args)
         return {"family": family, "status": "floor" if floors else "ok", "seconds": seconds,

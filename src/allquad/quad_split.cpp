@@ -1,6 +1,7 @@
 #include "allquad/quad_split.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <tuple>
 #include <utility>
 #include <stdexcept>
@@ -82,6 +83,8 @@ constexpr double kCrowdedDeg = 45.0;
 constexpr double kMinMergedSine = 0.34202014332566866;
 constexpr std::size_t kMaxMergedCorners = 6;
 
+Point2 node_point(const Mesh& m, std::uint32_t n) { return Point2{m.xy[2 * n], m.xy[2 * n + 1]}; }
+
 // The corner sums and cell counts of the nodes.
 struct NodeFans {
   std::vector<double> angle_deg;
@@ -94,9 +97,7 @@ NodeFans node_fans(const Mesh& m) {
     const std::uint32_t* n = m.cell_begin(c);
     const std::size_t k = m.cell_size(c);
     for (std::size_t i = 0; i < k; ++i) {
-      const Point2 o{m.xy[2 * n[i]], m.xy[2 * n[i] + 1]};
-      f.angle_deg[n[i]] += corner_angle_deg(o, Point2{m.xy[2 * n[(i + 1) % k]], m.xy[2 * n[(i + 1) % k] + 1]},
-                                            Point2{m.xy[2 * n[(i + k - 1) % k]], m.xy[2 * n[(i + k - 1) % k] + 1]});
+      f.angle_deg[n[i]] += corner_angle_deg(node_point(m, n[i]), node_point(m, n[(i + 1) % k]), node_point(m, n[(i + k - 1) % k]));
       ++f.cells[n[i]];
     }
   }
@@ -119,9 +120,10 @@ std::vector<std::uint32_t> merged_polygon(const Mesh& m, std::size_t c, std::siz
 
 // Merges pairs of cells crowding a boundary vertex (kCrowdedDeg) across an edge from it that
 // is not on the input, where their union is a fair convex polygon; each cell merges once.
-// Nodes on an interface are left alone (their cells are two regions' fans).
-Mesh merge_crowded_corners(const Mesh& mesh, const EdgeSlots& slots, const std::vector<std::uint32_t>& lower,
-                           const KeptEdge& kept) {
+// Nodes on an interface are left alone (their cells are two regions' fans). Empty when no pair
+// merges.
+std::optional<Mesh> merge_crowded_corners(const Mesh& mesh, const EdgeSlots& slots,
+                                          const std::vector<std::uint32_t>& lower, const KeptEdge& kept) {
   std::vector<char> boundary(mesh.num_nodes(), 0);
   for (std::size_t s = 0; s < slots.upper.size(); ++s) {
     if (slots.upper[s] == kNone) continue;
@@ -152,7 +154,7 @@ Mesh merge_crowded_corners(const Mesh& mesh, const EdgeSlots& slots, const std::
       --fans.cells[v], --fans.cells[w];
     }
   }
-  if (merged.empty()) return mesh;
+  if (merged.empty()) return std::nullopt;
   Mesh out;
   out.xy = mesh.xy;
   out.region_label = mesh.region_label;
@@ -192,8 +194,7 @@ NodeMotion midpoint_motion(const std::vector<NodeMotion>& motion, std::uint32_t 
 // theirs: the midpoint of two ends half an ulp off the chord can be an ulp off, outside.
 Point2 onto_chord(const Boundary& boundary, const NodeMotion& sliding, const Point2& p) {
   const Point2 &a = boundary.points[sliding.a], &b = boundary.points[sliding.b];
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  return point_along(a, b, ((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy));
+  return point_along(a, b, parameter_along(a, b, p));
 }
 
 // A constraint edge joins two nodes on the input; asking `kept` of others would cost a
@@ -216,8 +217,6 @@ struct CellTag {
   std::uint8_t level;
   std::uint32_t leaf, region;
 };
-
-Point2 node_point(const Mesh& m, std::uint32_t n) { return Point2{m.xy[2 * n], m.xy[2 * n + 1]}; }
 
 Point2 midpoint_of(const Mesh& m, std::uint32_t a, std::uint32_t b) {
   return Point2{0.5 * (m.xy[2 * a] + m.xy[2 * b]), 0.5 * (m.xy[2 * a + 1] + m.xy[2 * b + 1])};
@@ -260,9 +259,14 @@ void add_polygon_quads(QuadSplit& out, const std::uint32_t* n, const std::uint32
 
 QuadSplit split_into_quads(const Mesh& mixed, const std::vector<NodeMotion>& motion, const Boundary* boundary,
                            const KeptEdge& kept, const MotionBetween& motion_between) {
-  const Mesh mesh = merge_crowded_corners(mixed, edge_slots(mixed), slot_lower_nodes(edge_slots(mixed), mixed), kept);
-  const EdgeSlots slots = edge_slots(mesh);
-  const std::vector<std::uint32_t> lower = slot_lower_nodes(slots, mesh);
+  EdgeSlots slots = edge_slots(mixed);
+  std::vector<std::uint32_t> lower = slot_lower_nodes(slots, mixed);
+  const std::optional<Mesh> merged = merge_crowded_corners(mixed, slots, lower, kept);
+  if (merged) {
+    slots = edge_slots(*merged);
+    lower = slot_lower_nodes(slots, *merged);
+  }
+  const Mesh& mesh = merged ? *merged : mixed;
   QuadSplit out;
   Mesh& m = out.mesh;
   m.region_label = mesh.region_label;

@@ -81,8 +81,7 @@ ChainPoint on_chord(const BandContext& ctx, const ClosestPoint& c, double snap, 
   const std::uint32_t chord = ctx.chords.chord[c.segment];
   const Point2& p = b.points[chord];
   const Point2& q = b.points[ctx.chords.chord_end[chord]];
-  const double dx = q.x - p.x, dy = q.y - p.y;
-  const double t = std::clamp(((c.point.x - p.x) * dx + (c.point.y - p.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+  const double t = std::clamp(parameter_along(p, q, c.point), 0.0, 1.0);
   return ChainPoint{chord, t, point_along(p, q, t), snap, id};
 }
 
@@ -103,8 +102,7 @@ void add_vertex_feet(const BandContext& ctx, BandGraph& graph, std::vector<Chain
       const std::uint32_t c = chords.chord[s];
       if (c == chords.chord[v] || chords.chord_end[c] == v) continue;
       const Point2 &a = b.points[c], &e = b.points[chords.chord_end[c]];
-      const double dx = e.x - a.x, dy = e.y - a.y;
-      const double t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy);
+      const double t = parameter_along(a, e, p);
       if (!(t > 0 && t < 1)) continue;
       const Point2 foot = point_along(a, e, t);
       // Across a gap only: not beside a vertex of that wall (the next bend of the same curve).

@@ -97,6 +97,12 @@ inline Point2 point_along(const Point2& a, const Point2& b, double t) {
   return Point2{std::fma(t, b.x - a.x, a.x), std::fma(t, b.y - a.y, a.y)};
 }
 
+// The parameter t of the point a + t (b - a) of the line through a and b nearest to p.
+inline double parameter_along(const Point2& a, const Point2& b, const Point2& p) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return ((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy);
+}
+
 // The length below which two points of a mesh of this boundary count as one: 1e-9 of the
 // diagonal, or a hundredth of min_separation where the input's own features are closer, and
 // never below one ulp of the largest coordinate (meshcheck.py's length tolerance). The mesh

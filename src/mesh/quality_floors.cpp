@@ -114,7 +114,8 @@ QualityFloorReport check_quality_floors(const Mesh& mesh, const Geometry& geomet
     for (std::size_t i = 0; i < k; ++i) {
       const Point2 o = at(i);
       const double angle = corner_angle_deg(o, at(i + 1), at(i + k - 1));
-      const double sine = sine_deg(angle);
+      // Signed: a reflex corner of a quad is below every floor.
+      const double sine = corner_sine(&mesh.xy[2 * n[i]], &mesh.xy[2 * n[(i + 1) % k]], &mesh.xy[2 * n[(i + k - 1) % k]]);
       const bool angle_met = angle >= floors.min_angle_deg;
       const bool sine_met = !quad || sine >= floors.min_quad_jacobian;
       if (angle_met && sine_met) continue;

@@ -135,9 +135,7 @@ Point2 target(const Mesh& m, const NodeCells& nc, std::uint32_t n) {
 Point2 onto_piece(const Boundary& b, std::uint32_t ia, std::uint32_t ib, const Point2& p) {
   const Point2& a = b.points[ia];
   const Point2& e = b.points[ib];
-  const double dx = e.x - a.x, dy = e.y - a.y;
-  const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 1e-3, 1.0 - 1e-3);
-  return point_along(a, e, t);
+  return point_along(a, e, std::clamp(parameter_along(a, e, p), 1e-3, 1.0 - 1e-3));
 }
 
 // Tries node n at p (onto its piece if it slides): kept, with its cells' new qualities, when it

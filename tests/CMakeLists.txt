@@ -59,6 +59,12 @@ add_test(NAME cli_formats_and_modes
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/formats_and_modes.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_formats_and_modes PROPERTIES TIMEOUT 600)
 
+# One and two threads write the same bytes with every writer.
+add_test(NAME cli_thread_determinism
+  COMMAND ${CMAKE_COMMAND} -E env MIXQUAD_BIN=$<TARGET_FILE:mixquad_cli>
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/thread_determinism.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_thread_determinism PROPERTIES TIMEOUT 600)
+
 # find_package(mixquad) from another project, against an installed copy; with the Python
 # module, its installed copy imports and meshes too.
 if(MIXQUAD_PYTHON)

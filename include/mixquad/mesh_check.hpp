@@ -34,7 +34,9 @@ struct MeshCheckReport {
   std::size_t open_boundary_nodes = 0;  // nodes without exactly two boundary edges
   std::size_t boundary_loops = 0;       // loops the boundary edges form
   std::size_t input_loops = 0;
-  std::size_t nodes_off_boundary = 0;   // boundary nodes not on the input polyline
+  // Boundary nodes not on the input polyline, or outside the domain by more than the length
+  // tolerance (one ulp of the largest coordinate at large offsets).
+  std::size_t nodes_off_boundary = 0;
   std::size_t missing_features = 0;     // sharp input vertices that are not mesh nodes
   // Cells whose centroid is not inside the domain, or not in the region the cell claims.
   std::size_t cells_outside = 0;

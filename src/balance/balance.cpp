@@ -53,13 +53,14 @@ void split_towards(const Quadtree& tree, std::size_t i, const SplitRequest* firs
 
 std::vector<SplitRequest> coarse_neighbours_of_level(const Quadtree& tree, int level) {
   std::vector<SplitRequest> requests;
-  for (const Quadrant& q : tree.leaves) {
+  for (std::size_t i = 0; i < tree.size(); ++i) {
+    const Quadrant& q = tree.leaves[i];
     if (q.level != level) continue;
     for (int e = 0; e < 4; ++e) {
       EdgeProbe p[2];
       edge_probes(q, e, p);
       // A neighbour at least two levels coarser covers the whole edge: one probe finds it.
-      const std::int64_t j = tree.find_leaf(p[0].x, p[0].y);
+      const std::int64_t j = tree.find_leaf_near(i, p[0].x, p[0].y);
       if (j >= 0 && tree.leaves[j].level + 1 < level)
         requests.push_back(SplitRequest{static_cast<std::uint32_t>(j), p[0]});
     }
@@ -97,11 +98,12 @@ std::size_t balance(Quadtree& tree, const Geometry& geometry) {
 }
 
 bool is_balanced(const Quadtree& tree) {
-  for (const Quadrant& q : tree.leaves)
+  for (std::size_t i = 0; i < tree.size(); ++i)
     for (int e = 0; e < 4; ++e) {
+      const Quadrant& q = tree.leaves[i];
       EdgeProbe p[2];
       edge_probes(q, e, p);
-      const std::int64_t j = tree.find_leaf(p[0].x, p[0].y);
+      const std::int64_t j = tree.find_leaf_near(i, p[0].x, p[0].y);
       if (j >= 0 && tree.leaves[j].level + 1 < q.level) return false;
     }
   return true;

@@ -79,22 +79,52 @@ double local_cell_size(const Quadtree& tree, const Point2& p) {
   return std::isfinite(h) ? h : std::ldexp(tree.lattice.root_size, -tree.max_level());
 }
 
+namespace {
+
+// What the leaves around a node are (bits of NeighbourKinds).
+enum NeighbourKind : std::uint8_t { kNextToInside = 1, kNextToOutside = 2, kNextToCrossing = 4 };
+
+// The kinds of the four leaves around every node. Nodes and leaves are both in Morton order,
+// so the leaf found for one node is a near hint for the next (the lookups run in parallel,
+// each thread's range starting from a binary search).
+std::vector<std::uint8_t> neighbour_kinds(const ConformingMesh& cm, const Quadtree& tree) {
+  std::vector<std::uint8_t> kinds(cm.mesh.num_nodes(), 0);
+  const auto count = static_cast<std::int64_t>(kinds.size());
+#pragma omp parallel
+  {
+    std::int64_t hint = -1;
+#pragma omp for schedule(static)
+    for (std::int64_t n = 0; n < count; ++n) {
+      std::uint32_t x, y;
+      node_lattice_point(cm.node_key[n], x, y);
+      std::uint8_t kind = 0;
+      for (int k = 0; k < 4; ++k) {
+        const std::int64_t px = std::int64_t{x} - (k & 1), py = std::int64_t{y} - (k >> 1);
+        const std::int64_t leaf = hint < 0 ? tree.find_leaf(px, py) : tree.find_leaf_near(static_cast<std::size_t>(hint), px, py);
+        if (leaf < 0) {
+          kind |= kNextToOutside;  // a removed quadrant, or beyond the root grid
+          continue;
+        }
+        hint = leaf;
+        kind |= tree.leaves[leaf].location == Location::Crossing ? kNextToCrossing : kNextToInside;
+        // A leaf the boundary only touches counts as crossing: an interface along lattice
+        // lines has inside leaves on both sides, and its nodes are on it.
+        if (tree.seg_offset[leaf + 1] > tree.seg_offset[leaf]) kind |= kNextToCrossing;
+      }
+      kinds[n] = kind;
+    }
+  }
+  return kinds;
+}
+
+}  // namespace
+
 std::vector<NodeInfo> classify_nodes(const ConformingMesh& cm, const Quadtree& tree, const Geometry& g) {
+  const std::vector<std::uint8_t> kinds = neighbour_kinds(cm, tree);
   std::vector<NodeInfo> info(cm.mesh.num_nodes());
   for (std::size_t n = 0; n < info.size(); ++n) {
-    std::uint32_t x, y;
-    node_lattice_point(cm.node_key[n], x, y);
-    bool next_to_inside = false, next_to_outside = false, next_to_crossing = false;
-    for (int k = 0; k < 4; ++k) {
-      const std::int64_t leaf = tree.find_leaf(std::int64_t{x} - (k & 1), std::int64_t{y} - (k >> 1));
-      if (leaf < 0) next_to_outside = true;  // a removed quadrant, or beyond the root grid
-      else if (tree.leaves[leaf].location == Location::Crossing) next_to_crossing = true;
-      else next_to_inside = true;
-      // A leaf the boundary only touches counts as crossing: an interface along lattice lines
-      // has inside leaves on both sides, and its nodes are on it.
-      if (leaf >= 0 && tree.seg_offset[leaf + 1] > tree.seg_offset[leaf]) next_to_crossing = true;
-    }
-    if (!next_to_crossing && !next_to_outside) continue;
+    if (!(kinds[n] & (kNextToCrossing | kNextToOutside))) continue;
+    const bool next_to_inside = kinds[n] & kNextToInside, next_to_outside = kinds[n] & kNextToOutside;
     const Point2 p = node_point(cm.mesh, static_cast<std::uint32_t>(n));
     NodeInfo& i = info[n];
     // Off the boundary, a corner of an inside leaf is inside and one of a removed quadrant

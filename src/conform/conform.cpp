@@ -1,6 +1,7 @@
 #include "conform/conform.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "balance/balance.hpp"
 #include "conform/transition_patterns.hpp"
@@ -28,35 +29,123 @@ std::uint32_t compact_bits(std::uint64_t v) {
   return static_cast<std::uint32_t>(v);
 }
 
-// Calls visit(leaf, keys, size) for every pattern element, with the Morton keys of its nodes.
-template <class Visit>
-void for_each_element(const Quadtree& tree, const std::vector<std::uint8_t>& masks, TransitionStyle style,
-                      Visit&& visit) {
-  for (std::size_t i = 0; i < tree.size(); ++i) {
-    const TransitionPattern& p = transition_pattern(style, masks[i]);
-    for (int e = 0; e < p.count; ++e) {
-      std::uint64_t keys[4];
-      for (int k = 0; k < p.element[e].size; ++k) {
-        std::uint32_t x, y;
-        local_node(tree.leaves[i], p.element[e].node[k], x, y);
-        keys[k] = morton_key(x, y);
-      }
-      visit(i, keys, p.element[e].size);
+// The local nodes a leaf owns: those in its half-open square [x, x+s) x [y, y+s) (corner 0,
+// bottom midpoint 4, left midpoint 7, centre 8), in Morton order. Every lattice point of the
+// root grid lies in one leaf's half-open square, and that leaf uses the point if any leaf
+// does (a balanced tree's corner there is the leaf's corner or the midpoint of an edge the
+// finer leaves beyond split), so owning numbers every node once, in leaf order.
+constexpr int kOwnedLocal[4] = {0, 4, 7, 8};
+// The other local nodes, on the top and right edges: some other leaf owns them.
+constexpr int kForeignLocal[5] = {1, 2, 3, 5, 6};
+
+// Bit n set when the pattern of this mask uses local node n.
+std::uint16_t used_local_nodes(TransitionStyle style, unsigned mask) {
+  const TransitionPattern& p = transition_pattern(style, mask);
+  std::uint16_t used = 0;
+  for (int e = 0; e < p.count; ++e)
+    for (int k = 0; k < p.element[e].size; ++k) used |= static_cast<std::uint16_t>(1u << p.element[e].node[k]);
+  return used;
+}
+
+// Per split mask: the local nodes used, and the rank of each owned one among the owned ones used.
+struct PatternNodes {
+  std::uint16_t used[16];
+  std::uint8_t owned_count[16];
+  std::uint8_t owned_rank[16][9];
+  explicit PatternNodes(TransitionStyle style) {
+    for (unsigned m = 0; m < 16; ++m) {
+      used[m] = used_local_nodes(style, m);
+      owned_count[m] = 0;
+      for (const int n : kOwnedLocal)
+        if (used[m] >> n & 1) owned_rank[m][n] = owned_count[m]++;
     }
   }
+};
+
+// The local node of quadrant q at lattice point (x, y) in its half-open square (one of the
+// owned ones), or -1 when (x, y) is no owned node position of q.
+int owned_local_at(const Quadrant& q, std::uint32_t x, std::uint32_t y) {
+  const std::uint32_t h = q.side() >> 1, dx = x - q.x, dy = y - q.y;
+  if ((dx != 0 && dx != h) || (dy != 0 && dy != h)) return -1;
+  return kOwnedLocal[(dx != 0) + 2 * (dy != 0)];
+}
+
+// Node numbers in Morton order of their lattice points: each leaf's owned nodes from
+// node_base[leaf] on, and the few nodes whose half-open owner is missing (on the root grid's
+// top and right sides, and beside removed quadrants) at orphan_node[k] for orphan_key[k].
+struct NodeNumbers {
+  std::vector<std::uint32_t> node_base;
+  std::vector<std::uint64_t> orphan_key;  // sorted
+  std::vector<std::uint32_t> orphan_node;
+  std::size_t count = 0;
+};
+
+// The number of the node at lattice point (x, y), seen from leaf i.
+std::uint32_t node_number(const Quadtree& tree, const std::vector<std::uint8_t>& masks, const PatternNodes& patterns,
+                          const NodeNumbers& numbers, std::size_t i, std::uint32_t x, std::uint32_t y) {
+  const std::int64_t j = tree.find_leaf_near(i, x, y);
+  if (j < 0) {
+    const std::uint64_t key = morton_key(x, y);
+    const auto at = std::lower_bound(numbers.orphan_key.begin(), numbers.orphan_key.end(), key);
+    return numbers.orphan_node[static_cast<std::size_t>(at - numbers.orphan_key.begin())];
+  }
+  const int local = owned_local_at(tree.leaves[j], x, y);
+  if (local < 0 || !(patterns.used[masks[j]] >> local & 1))
+    throw std::logic_error("conform: a node is not used by the leaf that owns it (the tree is not balanced)");
+  return numbers.node_base[j] + patterns.owned_rank[masks[j]][local];
+}
+
+NodeNumbers number_nodes(const Quadtree& tree, const std::vector<std::uint8_t>& masks, const PatternNodes& patterns) {
+  const auto n = static_cast<std::int64_t>(tree.size());
+  NodeNumbers numbers;
+#pragma omp parallel
+  {
+    std::vector<std::uint64_t> orphans;
+#pragma omp for schedule(static) nowait
+    for (std::int64_t i = 0; i < n; ++i) {
+      const Quadrant& q = tree.leaves[i];
+      const std::uint16_t used = patterns.used[masks[i]];
+      for (const int local : kForeignLocal) {
+        if (!(used >> local & 1)) continue;
+        std::uint32_t x, y;
+        local_node(q, local, x, y);
+        if (tree.find_leaf_near(static_cast<std::size_t>(i), x, y) < 0) orphans.push_back(morton_key(x, y));
+      }
+    }
+#pragma omp critical
+    numbers.orphan_key.insert(numbers.orphan_key.end(), orphans.begin(), orphans.end());
+  }
+  std::sort(numbers.orphan_key.begin(), numbers.orphan_key.end());
+  numbers.orphan_key.erase(std::unique(numbers.orphan_key.begin(), numbers.orphan_key.end()), numbers.orphan_key.end());
+  // Merge the leaves' owned nodes and the orphans by key: an orphan lies in no leaf's
+  // half-open square, so it falls between two leaves' ranges.
+  numbers.node_base.resize(tree.size());
+  numbers.orphan_node.resize(numbers.orphan_key.size());
+  std::size_t k = 0;
+  std::uint32_t next = 0;
+  for (std::size_t i = 0; i < tree.size(); ++i) {
+    for (; k < numbers.orphan_key.size() && numbers.orphan_key[k] < tree.keys[i]; ++k) numbers.orphan_node[k] = next++;
+    numbers.node_base[i] = next;
+    next += patterns.owned_count[masks[i]];
+  }
+  for (; k < numbers.orphan_key.size(); ++k) numbers.orphan_node[k] = next++;
+  numbers.count = next;
+  return numbers;
 }
 
 }  // namespace
 
 std::vector<std::uint8_t> split_masks(const Quadtree& tree) {
   std::vector<std::uint8_t> masks(tree.size(), 0);
-  for (std::size_t i = 0; i < tree.size(); ++i) {
+  const auto n = static_cast<std::int64_t>(tree.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
     const Quadrant& q = tree.leaves[i];
     for (int e = 0; e < 4; ++e) {
       EdgeProbe p[2];
       edge_probes(q, e, p);
       for (const EdgeProbe& probe : p) {
-        const std::int64_t j = tree.find_leaf(probe.x, probe.y);
+        const std::int64_t j = tree.find_leaf_near(static_cast<std::size_t>(i), probe.x, probe.y);
         if (j >= 0 && tree.leaves[j].level > q.level) masks[i] |= static_cast<std::uint8_t>(1u << e);
       }
     }
@@ -71,26 +160,65 @@ void node_lattice_point(std::uint64_t key, std::uint32_t& x, std::uint32_t& y) {
 
 ConformingMesh conform(const Quadtree& tree, TransitionStyle style) {
   const std::vector<std::uint8_t> masks = split_masks(tree);
-  // Nodes: the distinct lattice points the patterns use, in Morton order (good locality).
-  std::vector<std::uint64_t> keys;
-  keys.reserve(tree.size() * 5);
-  for_each_element(tree, masks, style, [&](std::size_t, const std::uint64_t* k, int n) { keys.insert(keys.end(), k, k + n); });
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  const PatternNodes patterns(style);
+  const NodeNumbers numbers = number_nodes(tree, masks, patterns);
+  const auto n = static_cast<std::int64_t>(tree.size());
+  // Where each leaf's cells and their node lists start.
+  std::vector<std::uint32_t> cell_base(tree.size() + 1, 0), corner_base(tree.size() + 1, 0);
+  for (std::size_t i = 0; i < tree.size(); ++i) {
+    const TransitionPattern& p = transition_pattern(style, masks[i]);
+    std::uint32_t corners = 0;
+    for (int e = 0; e < p.count; ++e) corners += p.element[e].size;
+    cell_base[i + 1] = cell_base[i] + p.count;
+    corner_base[i + 1] = corner_base[i] + corners;
+  }
 
   ConformingMesh out;
   Mesh& mesh = out.mesh;
-  mesh.xy.reserve(2 * keys.size());
-  for (std::uint64_t key : keys)
-    mesh.add_node(tree.lattice.to_x(compact_bits(key)), tree.lattice.to_y(compact_bits(key >> 1)));
-  mesh.cell_node.reserve(tree.size() * 4);
-  for_each_element(tree, masks, style, [&](std::size_t leaf, const std::uint64_t* k, int n) {
-    std::uint32_t nodes[4];
-    for (int j = 0; j < n; ++j)
-      nodes[j] = static_cast<std::uint32_t>(std::lower_bound(keys.begin(), keys.end(), k[j]) - keys.begin());
-    mesh.add_cell(nodes, nodes + n, tree.leaves[leaf].level, static_cast<std::uint32_t>(leaf));
-  });
-  out.node_key = std::move(keys);
+  mesh.xy.resize(2 * numbers.count);
+  out.node_key.resize(numbers.count);
+  mesh.cell_offset.resize(cell_base.back() + 1);
+  mesh.cell_node.resize(corner_base.back());
+  mesh.cell_level.resize(cell_base.back());
+  mesh.cell_leaf.resize(cell_base.back());
+  mesh.cell_region.assign(cell_base.back(), 0);
+  auto place_node = [&](std::uint32_t id, std::uint32_t x, std::uint32_t y) {
+    mesh.xy[2 * id] = tree.lattice.to_x(x);
+    mesh.xy[2 * id + 1] = tree.lattice.to_y(y);
+    out.node_key[id] = morton_key(x, y);
+  };
+  for (std::size_t k = 0; k < numbers.orphan_key.size(); ++k) {
+    std::uint32_t x, y;
+    node_lattice_point(numbers.orphan_key[k], x, y);
+    place_node(numbers.orphan_node[k], x, y);
+  }
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Quadrant& q = tree.leaves[i];
+    const std::uint16_t used = patterns.used[masks[i]];
+    std::uint32_t id[9];
+    for (int local = 0; local < 9; ++local) {
+      if (!(used >> local & 1)) continue;
+      std::uint32_t x, y;
+      local_node(q, local, x, y);
+      const bool owned = local == 0 || local == 4 || local == 7 || local == kCentreNode;
+      if (owned) {
+        id[local] = numbers.node_base[i] + patterns.owned_rank[masks[i]][local];
+        place_node(id[local], x, y);
+      } else {
+        id[local] = node_number(tree, masks, patterns, numbers, static_cast<std::size_t>(i), x, y);
+      }
+    }
+    const TransitionPattern& p = transition_pattern(style, masks[i]);
+    std::uint32_t corner = corner_base[i];
+    for (int e = 0; e < p.count; ++e) {
+      const std::uint32_t c = cell_base[i] + e;
+      for (int k = 0; k < p.element[e].size; ++k) mesh.cell_node[corner++] = id[p.element[e].node[k]];
+      mesh.cell_offset[c + 1] = corner;
+      mesh.cell_level[c] = q.level;
+      mesh.cell_leaf[c] = static_cast<std::uint32_t>(i);
+    }
+  }
   return out;
 }
 

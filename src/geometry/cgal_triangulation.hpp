@@ -325,10 +325,18 @@ struct Band {
       const std::vector<char> selected = selected_regions(cdt_, request_);
       std::vector<Placement> placements;
       for (auto e = cdt_.finite_edges_begin(); e != cdt_.finite_edges_end(); ++e) {
-        const Vertex_handle a = e->first->vertex(Cdt::cw(e->second)), b = e->first->vertex(Cdt::ccw(e->second));
+        // The edge iterator gives an edge from the face of its two at the lower address: its
+        // ends and sides are put in the order of their points, so that what is added does not
+        // depend on where the heap put the faces (which the thread count changes).
+        Vertex_handle a = e->first->vertex(Cdt::cw(e->second)), b = e->first->vertex(Cdt::ccw(e->second));
+        Face_handle sides[2] = {e->first, e->first->neighbor(e->second)};
+        if (cdt_.geom_traits().compare_xy_2_object()(b->point(), a->point()) == CGAL::SMALLER) {
+          std::swap(a, b);
+          std::swap(sides[0], sides[1]);
+        }
         if (cdt_.is_constrained(*e) && !is_hairline(*e)) continue;
         if (edge_length(*e) >= request_.min_edge_length || walls(a).empty() || walls(b).empty()) continue;
-        for (const Face_handle f : {e->first, e->first->neighbor(e->second)}) {
+        for (const Face_handle f : sides) {
           if (cdt_.is_infinite(f) || !selected[f->info().id]) continue;
           const Vertex_handle apex = f->vertex(3 - f->index(a) - f->index(b));
           open_side(a, b, apex, f, placements);

@@ -233,10 +233,18 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
     }
   }
 
-  // Those nodes within a few rounding errors of the polyline (they are constructed on it).
-  for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n)
-    if (on_boundary[n] && !near_polyline(g, Point2{mesh.xy[2 * n], mesh.xy[2 * n + 1]}, tolerance, near))
-      ++r.nodes_off_boundary;
+  // Those nodes within a few rounding errors of the polyline (they are constructed on it), and
+  // not outside the domain by more than the length tolerance (meshcheck.py's inside criterion:
+  // at a large offset that is one ulp, below the few rounding errors allowed inside).
+  const double outside_tolerance = length_tolerance(b);
+  for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n) {
+    if (!on_boundary[n]) continue;
+    const Point2 p{mesh.xy[2 * n], mesh.xy[2 * n + 1]};
+    const bool off = !near_polyline(g, p, tolerance, near) ||
+                     (outside_tolerance < tolerance && !g.on_boundary(p) && g.region_at(p) == kNoRegion &&
+                      !near_polyline(g, p, outside_tolerance, near));
+    if (off) ++r.nodes_off_boundary;
+  }
 
   // Every feature vertex must be a node, exactly: the few features are sorted and each node
   // looked up among them (no sort of the whole mesh's nodes).

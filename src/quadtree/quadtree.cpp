@@ -74,6 +74,30 @@ std::int64_t Quadtree::find_leaf(std::int64_t px, std::int64_t py) const {
   return leaves[i].contains(ux, uy) ? i : -1;
 }
 
+std::int64_t Quadtree::find_leaf_near(std::size_t hint, std::int64_t px, std::int64_t py) const {
+  if (px < 0 || py < 0 || px > 0xFFFFFFFFll || py > 0xFFFFFFFFll || keys.empty()) return -1;
+  const auto ux = static_cast<std::uint32_t>(px);
+  const auto uy = static_cast<std::uint32_t>(py);
+  const std::uint64_t key = morton_key(ux, uy);
+  // Bracket the last leaf whose corner key is <= key between lo (<= key) and hi (> key, or
+  // the end) by doubling steps from the hint, then search the bracket.
+  const std::size_t n = keys.size();
+  std::size_t lo = 0, hi = n, step = 1;
+  if (keys[hint] <= key) {
+    lo = hint;
+    for (; lo + step < n && keys[lo + step] <= key; step *= 2) lo += step;
+    hi = std::min(n, lo + step);
+  } else {
+    hi = hint;
+    for (; hi >= step && keys[hi - step] > key; step *= 2) hi -= step;
+    if (hi < step && keys[0] > key) return -1;
+    lo = hi < step ? 0 : hi - step;
+  }
+  const auto it = std::upper_bound(keys.begin() + static_cast<std::ptrdiff_t>(lo), keys.begin() + static_cast<std::ptrdiff_t>(hi), key);
+  const std::int64_t i = it - keys.begin() - 1;
+  return leaves[i].contains(ux, uy) ? i : -1;
+}
+
 int Quadtree::max_level() const {
   int m = 0;
   for (const Quadrant& q : leaves) m = std::max(m, int{q.level});

@@ -88,6 +88,9 @@ struct Quadtree {
   // Index of the leaf containing lattice point (px, py), or -1 when no leaf does (outside the
   // root grid or in a removed quadrant).
   std::int64_t find_leaf(std::int64_t px, std::int64_t py) const;
+  // The same, searching outwards from leaf `hint` (galloping): a neighbour of the hint lies a
+  // few leaves away in Morton order on average, so this costs O(log distance), not O(log n).
+  std::int64_t find_leaf_near(std::size_t hint, std::int64_t px, std::int64_t py) const;
   // The lattice unit cell p lies in (its lower-left lattice point; p on a lattice line belongs
   // to the cell above or to the right), as signed coordinates: points outside the grid give
   // coordinates find_leaf rejects.

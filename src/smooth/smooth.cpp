@@ -241,9 +241,50 @@ std::vector<char> nodes_near_band(const Mesh& mesh, int rings) {
   return active;
 }
 
-SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeMotion>& motion,
-                   const std::vector<char>& active, int iterations, double search_below, const SlideCheck& may_slide_to) {
-  // Only cells with an active node are ever looked at.
+namespace {
+
+// The cells with an active node, as a mesh of their own: its nodes (node[local] in the whole
+// mesh) and cells keep the whole mesh's order, so smoothing it visits nodes and cells in the
+// same order and moves them the same way, at the cost of the band rather than of the mesh.
+struct ActivePart {
+  Mesh mesh;
+  std::vector<std::uint32_t> node;
+  std::vector<NodeMotion> motion;
+  std::vector<char> active;
+};
+
+bool touches_active(const Mesh& mesh, std::size_t c, const std::vector<char>& active) {
+  const std::uint32_t* n = mesh.cell_begin(c);
+  return std::any_of(n, n + mesh.cell_size(c), [&](std::uint32_t v) { return active[v] != 0; });
+}
+
+ActivePart active_part(const Mesh& mesh, const std::vector<NodeMotion>& motion, const std::vector<char>& active) {
+  constexpr std::uint32_t kUnused = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> local(mesh.num_nodes(), kUnused);
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c)
+    if (touches_active(mesh, c, active))
+      for (std::size_t k = 0; k < mesh.cell_size(c); ++k) local[mesh.cell_begin(c)[k]] = 0;
+  ActivePart part;
+  for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n) {
+    if (local[n] == kUnused) continue;
+    local[n] = part.mesh.add_node(mesh.xy[2 * n], mesh.xy[2 * n + 1]);
+    part.node.push_back(n);
+    part.motion.push_back(motion[n]);
+    part.active.push_back(active[n]);
+  }
+  std::vector<std::uint32_t> ids;
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    if (!touches_active(mesh, c, active)) continue;
+    ids.clear();
+    for (std::size_t i = 0; i < mesh.cell_size(c); ++i) ids.push_back(local[mesh.cell_begin(c)[i]]);
+    part.mesh.add_cell(ids.begin(), ids.end(), mesh.cell_level[c], mesh.cell_leaf[c], mesh.cell_region[c]);
+  }
+  return part;
+}
+
+SmoothStats smooth_every_cell(Mesh& mesh, const Boundary& boundary, const std::vector<NodeMotion>& motion,
+                              const std::vector<char>& active, int iterations, double search_below,
+                              const SlideCheck& may_slide_to) {
   SmoothingState st{node_cells(mesh), std::vector<double>(mesh.num_cells(), 1.0), {},
                     std::vector<double>(mesh.num_nodes(), 0.0), search_below,
                     std::vector<double>(mesh.num_nodes(), -1.0), std::vector<double>(mesh.cell_node.size(), 0.0),
@@ -252,7 +293,7 @@ SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeM
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
     const std::uint32_t* n = mesh.cell_begin(c);
     const std::size_t k = mesh.cell_size(c);
-    if (std::none_of(n, n + k, [&](std::uint32_t v) { return active[v] != 0; })) continue;
+    if (!touches_active(mesh, c, active)) continue;
     for (std::size_t i = 0; i < k; ++i) {
       const std::uint32_t next = n[(i + 1) % k], prev = n[(i + k - 1) % k];
       const double sine = corner_sine(&mesh.xy[2 * n[i]], &mesh.xy[2 * next], &mesh.xy[2 * prev]);
@@ -283,6 +324,23 @@ SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeM
     stats.moves += moved;
     if (moved == 0) break;
     for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n) dirty[n] = next[n] && active[n];
+  }
+  return stats;
+}
+
+}  // namespace
+
+SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeMotion>& motion,
+                   const std::vector<char>& active, int iterations, double search_below, const SlideCheck& may_slide_to) {
+  if (iterations <= 0) return {};
+  if (std::all_of(active.begin(), active.end(), [](char a) { return a != 0; }))
+    return smooth_every_cell(mesh, boundary, motion, active, iterations, search_below, may_slide_to);
+  ActivePart part = active_part(mesh, motion, active);
+  const SmoothStats stats =
+      smooth_every_cell(part.mesh, boundary, part.motion, part.active, iterations, search_below, may_slide_to);
+  for (std::size_t k = 0; k < part.node.size(); ++k) {
+    mesh.xy[2 * part.node[k]] = part.mesh.xy[2 * k];
+    mesh.xy[2 * part.node[k] + 1] = part.mesh.xy[2 * k + 1];
   }
   return stats;
 }

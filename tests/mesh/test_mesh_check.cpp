@@ -444,6 +444,28 @@ TEST(FittedMeshCheck, ABoundaryNodeOffThePolylineIsReported) {
   }
 }
 
+TEST(FittedMeshCheck, ABoundaryNodeOutsideTheDomainByMoreThanTheLengthToleranceIsReported) {
+  // The square [1e9, 1e9 + 4]^2: one ulp there is 1.2e-7, more than 1e-9 of the diagonal, so
+  // the length tolerance is that ulp, while nodes may lie a few ulps off the polyline inside
+  // (constructed on it). The bottom edge's middle node two ulps inside passes, two ulps
+  // outside does not (meshcheck.py's inside criterion).
+  const double o = 1e9;
+  const Domain far_square = Domain::from_polylines(test::make_input({test::square(o, o, 4)}), Options{});
+  const double two_ulps = 2 * (std::nextafter(o, 2 * o) - o);
+  for (const double dy : {two_ulps, -two_ulps}) {
+    MeshBuilder b;
+    b.grid({o, o + 2, o + 4}, {o, o + 2, o + 4});
+    move_node(b.mesh(), {o + 2, o}, {o + 2, o + dy});
+    const MeshCheckReport r = check_fitted_mesh(b.mesh(), far_square);
+    if (dy > 0) {
+      expect_valid(r);
+    } else {
+      expect_fired(r, {"nodes_off_boundary"});
+      EXPECT_EQ(r.nodes_off_boundary, 1u);
+    }
+  }
+}
+
 TEST(FittedMeshCheck, ASharpCornerThatIsNoNodeIsAMissingFeature) {
   const Domain square = square_domain();
   // The corner node (4, 4) moved 1e-6 along the top edge: every boundary node is on the

@@ -93,5 +93,46 @@ TEST(Quadtree, FindLeafLocatesContainingLeaf) {
   EXPECT_EQ(t.max_level(), 2);
 }
 
+
+// A tree of leaves of mixed levels with some quadrants removed, as refinement leaves it.
+Quadtree uneven_tree(std::uint32_t seed) {
+  Quadtree t;
+  std::uint32_t state = seed;
+  auto next = [&state] { return state = state * 1664525u + 1013904223u; };
+  std::vector<Quadrant> stack{Quadrant{0, 0, 0, Location::Inside}};
+  while (!stack.empty()) {
+    const Quadrant q = stack.back();
+    stack.pop_back();
+    if (q.level < 2 || (q.level < 7 && next() % 8 < 5)) {
+      for (int k = 3; k >= 0; --k) stack.push_back(q.child(k));
+    } else if (next() % 8 != 0) {
+      t.push(q, nullptr, nullptr);
+    }
+  }
+  return t;
+}
+
+TEST(Quadtree, FindLeafNearAgreesWithFindLeafFromAnyHint) {
+  for (std::uint32_t seed = 1; seed <= 5; ++seed) {
+    const Quadtree t = uneven_tree(seed);
+    ASSERT_GT(t.size(), 50u);
+    ASSERT_TRUE(std::is_sorted(t.keys.begin(), t.keys.end()));
+    const std::int64_t side = Quadrant{}.side();
+    std::uint32_t state = seed;
+    for (int trial = 0; trial < 20000; ++trial) {
+      state = state * 1664525u + 1013904223u;
+      const std::size_t hint = state % t.size();
+      state = state * 1664525u + 1013904223u;
+      // Points on and next to the lattice lines of level 7 (every leaf's corners among them),
+      // and beyond the tree on every side.
+      const std::int64_t step = side >> 7;
+      const std::int64_t px = static_cast<std::int64_t>(state % 131) * step - step + static_cast<std::int64_t>(state >> 28) % 3 - 1;
+      state = state * 1664525u + 1013904223u;
+      const std::int64_t py = static_cast<std::int64_t>(state % 131) * step - step + static_cast<std::int64_t>(state >> 28) % 3 - 1;
+      ASSERT_EQ(t.find_leaf_near(hint, px, py), t.find_leaf(px, py)) << "seed " << seed << " hint " << hint << " at " << px << ", " << py;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mixquad

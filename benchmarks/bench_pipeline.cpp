@@ -1,6 +1,6 @@
 // Whole-pipeline throughput: elements per second and peak heap bytes per element, for -a and
 // -s runs on a glyph, a country outline and a large synthetic case, and -a on the pie up to
-// about a million elements; with the checker's share of each run.
+// 3.7 million elements; with the checker's share of each run.
 //   mixquad_bench [--benchmark_filter=...]      (see benchmarks/run_benchmarks.sh)
 #include <benchmark/benchmark.h>
 
@@ -80,7 +80,7 @@ void register_cases() {
       {"switzerland/all", "geo_switzerland_50m.poly", true, {6, 8, 10}},
       {"switzerland/surface", "geo_switzerland_50m.poly", false, {6, 8, 10}},
       {"noisy_circle_100k/surface", "syn_noisy_circle_100k.poly", false, {6, 8, 9}},
-      {"pie/all", "classic_pie_mixedquadtree.poly", true, {6, 8, 10}},
+      {"pie/all", "classic_pie_mixedquadtree.poly", true, {8, 10, 11}},
   };
   for (const Case& c : cases) {
     const std::string file = input_path(c.file);

@@ -44,7 +44,7 @@ std::uint32_t vertex_at_node(const Boundary& b, const Mesh& m, const NodeInfo& i
 
 // The graph point of core node n: the input vertex it stands on, or a point of its own (core
 // nodes on the boundary learn their chord, and so how they slide, once it is known).
-std::uint32_t add_core_node(const BandContext& ctx, const std::vector<NodeInfo>& nodes, BandGraph& graph, std::uint32_t n) {
+std::uint32_t add_core_node(const BandContext& ctx, const NodeInfos& nodes, BandGraph& graph, std::uint32_t n) {
   const std::uint32_t v = vertex_at_node(ctx.g.boundary(), ctx.m, nodes[n], n);
   if (v != kNone) {
     graph.mesh_node[v] = n;
@@ -212,7 +212,7 @@ void add_boundary_chains(const BandContext& ctx, const std::vector<std::array<st
 
 }  // namespace
 
-Chords band_chords(const Mesh& m, const Geometry& g, const std::vector<NodeInfo>& nodes, const CoreEdges& core_edges) {
+Chords band_chords(const Mesh& m, const Geometry& g, const NodeInfos& nodes, const CoreEdges& core_edges) {
   const Boundary& b = g.boundary();
   std::vector<char> kept(b.is_feature.begin(), b.is_feature.end());
   // A core node on an input vertex is that vertex, and the band keeps the vertex.
@@ -225,7 +225,7 @@ Chords band_chords(const Mesh& m, const Geometry& g, const std::vector<NodeInfo>
 }
 
 BandGraph build_band_graph(const Mesh& m, const Quadtree& tree, const Geometry& g, const Chords& chords,
-                           const Walls& walls, std::vector<NodeInfo>& nodes, const std::vector<char>& core,
+                           const Walls& walls, NodeInfos& nodes, const std::vector<char>& core,
                            const CoreEdges& core_edges, double snap_fraction) {
   const BandContext ctx{m, tree, g, chords, walls};
   const Boundary& b = g.boundary();
@@ -250,7 +250,7 @@ BandGraph build_band_graph(const Mesh& m, const Quadtree& tree, const Geometry& 
   for (std::uint32_t n : core_boundary_nodes) {
     const std::uint32_t id = point_of_node[n];
     if (nodes[n].status == NodeStatus::Inside) {
-      chain_points.push_back(on_chord(ctx, nearest_of(ctx, nodes[n], n), snap_fraction * node_size[n], kNone));
+      chain_points.push_back(on_chord(ctx, nearest_of(ctx, nodes.own(n), n), snap_fraction * node_size[n], kNone));
     } else if (id >= b.points.size()) {
       chain_points.push_back(on_chord(ctx, nodes[n].nearest, 0.0, id));
       const std::uint32_t c = chords.chord[nodes[n].nearest.segment];

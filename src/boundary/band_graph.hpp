@@ -44,13 +44,13 @@ using CoreEdges = std::vector<std::array<std::uint32_t, 2>>;
 
 // The boundary's chords as the band follows them: through the features, the input vertices
 // core nodes stand on, and what Douglas-Peucker keeps.
-Chords band_chords(const Mesh& m, const Geometry& g, const std::vector<NodeInfo>& nodes, const CoreEdges& core_edges);
+Chords band_chords(const Mesh& m, const Geometry& g, const NodeInfos& nodes, const CoreEdges& core_edges);
 
 // The graph of the band between the core (its cells `core`, its boundary `core_edges`) and
 // the input boundary. A projection nearer than snap_fraction x its cell size to another point
 // on its chord is dropped. Nodes' nearest boundary points are filled in where needed.
 BandGraph build_band_graph(const Mesh& m, const Quadtree& tree, const Geometry& g, const Chords& chords,
-                           const Walls& walls, std::vector<NodeInfo>& nodes, const std::vector<char>& core,
+                           const Walls& walls, NodeInfos& nodes, const std::vector<char>& core,
                            const CoreEdges& core_edges, double snap_fraction);
 
 // The chord a constraint of the band lies on, from its two ends (graph points): a sliding end

@@ -73,12 +73,36 @@ std::vector<std::int32_t> band_regions(const TriangulationResult& tri, const Ban
   return band_region;
 }
 
+// The core's boundary: the edges of exactly one core cell, directed as in it. Only an edge with
+// both ends on the rim (nodes of non-core cells, and the classified nodes: near the boundary or
+// beside removed quadrants) can be one: every cell around a node off the rim is core. So only
+// the core cells with two rim nodes are looked at, and the edges they do not share among
+// themselves are kept when both ends are on the rim: work that follows the band, not the mesh.
+CoreEdges core_boundary(const Mesh& m, const std::vector<char>& core, const NodeInfos& nodes) {
+  std::vector<char> rim(m.num_nodes(), 0);
+  for (std::size_t n = 0; n < nodes.size(); ++n)
+    rim[n] = nodes[n].status != NodeStatus::Inside || std::isfinite(nodes[n].distance);
+  for (std::size_t c = 0; c < m.num_cells(); ++c)
+    if (!core[c])
+      for (std::size_t k = 0; k < m.cell_size(c); ++k) rim[m.cell_begin(c)[k]] = 1;
+  std::vector<char> near_rim(m.num_cells(), 0);
+  for (std::size_t c = 0; c < m.num_cells(); ++c) {
+    if (!core[c]) continue;
+    const std::uint32_t* n = m.cell_begin(c);
+    near_rim[c] = std::count_if(n, n + m.cell_size(c), [&](std::uint32_t v) { return rim[v] != 0; }) >= 2;
+  }
+  CoreEdges edges = mesh_edges(m, &near_rim).boundary;
+  edges.erase(std::remove_if(edges.begin(), edges.end(), [&](const auto& e) { return !rim[e[0]] || !rim[e[1]]; }),
+              edges.end());
+  return edges;
+}
+
 // The region of each core cell. Core cells joined by an edge lie in one region unless the
 // edge lies on an interface, which only an edge with both ends on the boundary can: the
 // components across the other edges are located once each, at a cell's centroid (a core cell
 // meets no boundary segment, so its centroid is well inside its region).
 std::vector<std::int32_t> core_cell_regions(const Mesh& m, const std::vector<char>& core,
-                                            const std::vector<NodeInfo>& nodes, const Geometry& g) {
+                                            const NodeInfos& nodes, const Geometry& g) {
   std::vector<std::int32_t> region(m.num_cells(), kNoRegion);
   if (g.boundary().regions.size() == 1) {
     for (std::size_t c = 0; c < m.num_cells(); ++c)
@@ -140,9 +164,9 @@ std::uint8_t band_cell_level(const Quadtree& tree, const TriangulationResult& tr
 FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, const Geometry& geometry,
                         const BoundaryFitOptions& options) {
   const Mesh& m = conforming.mesh;
-  std::vector<NodeInfo> nodes = classify_nodes(conforming, tree, geometry);
+  NodeInfos nodes = classify_nodes(conforming, tree, geometry);
   const std::vector<char> core = core_cells(m, tree, geometry, nodes, options.core_margin, options.snap_fraction);
-  const CoreEdges core_edges = mesh_edges(m, &core).boundary;
+  const CoreEdges core_edges = core_boundary(m, core, nodes);
   // The chords and their walls outlive the fit: smoothing asks them where nodes may slide.
   const auto guard = std::make_shared<const ChordWalls>(geometry, band_chords(m, geometry, nodes, core_edges));
   const Chords& chords = guard->chords;

@@ -25,7 +25,7 @@ bool crowds_a_vertex(const Geometry& g, const Mesh& m, std::uint32_t n, const No
 }
 
 bool is_core_cell(const Mesh& m, std::size_t c, const Quadtree& tree, const Geometry& g,
-                  const std::vector<NodeInfo>& nodes, double margin, double snap) {
+                  const NodeInfos& nodes, double margin, double snap) {
   const std::uint32_t leaf = m.cell_leaf[c];
   const double keep = margin * leaf_side(tree, leaf);
   const std::uint32_t* n = m.cell_begin(c);
@@ -119,14 +119,14 @@ std::vector<std::uint8_t> neighbour_kinds(const ConformingMesh& cm, const Quadtr
 
 }  // namespace
 
-std::vector<NodeInfo> classify_nodes(const ConformingMesh& cm, const Quadtree& tree, const Geometry& g) {
+NodeInfos classify_nodes(const ConformingMesh& cm, const Quadtree& tree, const Geometry& g) {
   const std::vector<std::uint8_t> kinds = neighbour_kinds(cm, tree);
-  std::vector<NodeInfo> info(cm.mesh.num_nodes());
-  for (std::size_t n = 0; n < info.size(); ++n) {
+  NodeInfos info(cm.mesh.num_nodes());
+  for (std::uint32_t n = 0; n < info.size(); ++n) {
     if (!(kinds[n] & (kNextToCrossing | kNextToOutside))) continue;
     const bool next_to_inside = kinds[n] & kNextToInside, next_to_outside = kinds[n] & kNextToOutside;
-    const Point2 p = node_point(cm.mesh, static_cast<std::uint32_t>(n));
-    NodeInfo& i = info[n];
+    const Point2 p = node_point(cm.mesh, n);
+    NodeInfo& i = info.own(n);
     // Off the boundary, a corner of an inside leaf is inside and one of a removed quadrant
     // outside: only nodes amid crossing leaves need the ray test.
     if (g.on_boundary(p)) {
@@ -143,7 +143,7 @@ std::vector<NodeInfo> classify_nodes(const ConformingMesh& cm, const Quadtree& t
   return info;
 }
 
-std::vector<char> core_cells(const Mesh& m, const Quadtree& tree, const Geometry& g, const std::vector<NodeInfo>& nodes,
+std::vector<char> core_cells(const Mesh& m, const Quadtree& tree, const Geometry& g, const NodeInfos& nodes,
                              double margin, double snap) {
   std::vector<char> core(m.num_cells());
   for (std::size_t c = 0; c < m.num_cells(); ++c) core[c] = is_core_cell(m, c, tree, g, nodes, margin, snap);

@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/parallel_sort.hpp"
 #include "geometry/geometry.hpp"
 #include "mesh/mesh_edges.hpp"
 #include "mixquad/quality.hpp"
@@ -66,7 +67,7 @@ std::size_t count_duplicate_nodes(const Mesh& mesh, double length_tolerance) {
     largest = std::max({largest, std::abs(pos[i].first), std::abs(pos[i].second)});
   }
   const double tolerance = std::max(length_tolerance, kDuplicateNodeUlps * std::numeric_limits<double>::epsilon() * largest);
-  std::sort(pos.begin(), pos.end());
+  parallel_sort(pos);
   // Runs of one x (the columns of a quadtree mesh are thousands of nodes long): in its own run
   // a node's nearest later node is the next one; later runs within the tolerance in x are
   // searched for a y within it.
@@ -74,7 +75,10 @@ std::size_t count_duplicate_nodes(const Mesh& mesh, double length_tolerance) {
   for (std::size_t i = pos.size(); i-- > 0;)
     run_end[i] = i + 1 < pos.size() && pos[i + 1].first == pos[i].first ? run_end[i + 1] : i + 1;
   std::size_t duplicates = 0;
-  for (std::size_t i = 0; i < pos.size(); ++i) {
+  const auto count = static_cast<std::int64_t>(pos.size());
+#pragma omp parallel for schedule(static) reduction(+ : duplicates)
+  for (std::int64_t k = 0; k < count; ++k) {
+    const auto i = static_cast<std::size_t>(k);
     const auto [x, y] = pos[i];
     bool close = i + 1 < run_end[i] && pos[i + 1].second - y <= tolerance;
     for (std::size_t run = run_end[i]; !close && run < pos.size() && pos[run].first - x <= tolerance; run = run_end[run]) {
@@ -179,13 +183,20 @@ MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance) {
 
 MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, std::vector<std::array<std::uint32_t, 2>>& boundary) {
   MeshCheckReport r;
-  std::vector<char> used(mesh.num_nodes(), 0);
-  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
-    if (is_degenerate(mesh, c)) ++r.degenerate;
-    else if (cell_signed_area(mesh, c) <= 0) ++r.inverted;
-    else if (mesh.cell_size(c) > 3 && has_reflex_corner(mesh, c)) ++r.nonconvex;
-    for (std::size_t i = 0; i < mesh.cell_size(c); ++i) used[mesh.cell_begin(c)[i]] = 1;
+  std::size_t degenerate = 0, inverted = 0, nonconvex = 0;
+  const auto cells = static_cast<std::int64_t>(mesh.num_cells());
+#pragma omp parallel for schedule(static) reduction(+ : degenerate, inverted, nonconvex)
+  for (std::int64_t c = 0; c < cells; ++c) {
+    const auto cell = static_cast<std::size_t>(c);
+    if (is_degenerate(mesh, cell)) ++degenerate;
+    else if (cell_signed_area(mesh, cell) <= 0) ++inverted;
+    else if (mesh.cell_size(cell) > 3 && has_reflex_corner(mesh, cell)) ++nonconvex;
   }
+  r.degenerate = degenerate;
+  r.inverted = inverted;
+  r.nonconvex = nonconvex;
+  std::vector<char> used(mesh.num_nodes(), 0);
+  for (const std::uint32_t n : mesh.cell_node) used[n] = 1;
   r.unused_nodes = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
 
   MeshEdges edges = mesh_edges(mesh);

@@ -29,6 +29,40 @@ std::uint32_t compact_bits(std::uint64_t v) {
   return static_cast<std::uint32_t>(v);
 }
 
+// Per leaf: bit e of split[i] set when edge e carries a midpoint node, i.e. a leaf across it
+// (in either half) is finer (the tree must be balanced); open[i] when a removed quadrant or
+// the root grid's far side is beside it (across an edge or its upper-right corner), where the
+// nodes it shares may have no owner.
+struct LeafSides {
+  std::vector<std::uint8_t> split;
+  std::vector<char> open;
+};
+
+LeafSides leaf_sides(const Quadtree& tree) {
+  LeafSides sides{std::vector<std::uint8_t>(tree.size(), 0), std::vector<char>(tree.size(), 0)};
+  const auto n = static_cast<std::int64_t>(tree.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const auto hint = static_cast<std::size_t>(i);
+    const Quadrant& q = tree.leaves[i];
+    bool open = tree.find_leaf_near(hint, std::int64_t{q.x} + q.side(), std::int64_t{q.y} + q.side()) < 0;
+    for (int e = 0; e < 4; ++e) {
+      EdgeProbe p[2];
+      edge_probes(q, e, p);
+      const std::int64_t first = tree.find_leaf_near(hint, p[0].x, p[0].y);
+      // A neighbour as large or larger covers the whole edge; a finer one splits it, and the
+      // second half is looked at only to know whether its leaf was removed.
+      if (first >= 0 && tree.leaves[first].level <= q.level) continue;
+      const std::int64_t second = tree.find_leaf_near(hint, p[1].x, p[1].y);
+      open = open || first < 0 || second < 0;
+      if ((first >= 0 && tree.leaves[first].level > q.level) || (second >= 0 && tree.leaves[second].level > q.level))
+        sides.split[i] |= static_cast<std::uint8_t>(1u << e);
+    }
+    sides.open[i] = open;
+  }
+  return sides;
+}
+
 // The local nodes a leaf owns: those in its half-open square [x, x+s) x [y, y+s) (corner 0,
 // bottom midpoint 4, left midpoint 7, centre 8), in Morton order. Every lattice point of the
 // root grid lies in one leaf's half-open square, and that leaf uses the point if any leaf
@@ -95,7 +129,8 @@ std::uint32_t node_number(const Quadtree& tree, const std::vector<std::uint8_t>&
   return numbers.node_base[j] + patterns.owned_rank[masks[j]][local];
 }
 
-NodeNumbers number_nodes(const Quadtree& tree, const std::vector<std::uint8_t>& masks, const PatternNodes& patterns) {
+NodeNumbers number_nodes(const Quadtree& tree, const LeafSides& sides, const PatternNodes& patterns) {
+  const std::vector<std::uint8_t>& masks = sides.split;
   const auto n = static_cast<std::int64_t>(tree.size());
   NodeNumbers numbers;
 #pragma omp parallel
@@ -103,6 +138,7 @@ NodeNumbers number_nodes(const Quadtree& tree, const std::vector<std::uint8_t>& 
     std::vector<std::uint64_t> orphans;
 #pragma omp for schedule(static) nowait
     for (std::int64_t i = 0; i < n; ++i) {
+      if (!sides.open[i]) continue;
       const Quadrant& q = tree.leaves[i];
       const std::uint16_t used = patterns.used[masks[i]];
       for (const int local : kForeignLocal) {
@@ -135,33 +171,16 @@ NodeNumbers number_nodes(const Quadtree& tree, const std::vector<std::uint8_t>& 
 
 }  // namespace
 
-std::vector<std::uint8_t> split_masks(const Quadtree& tree) {
-  std::vector<std::uint8_t> masks(tree.size(), 0);
-  const auto n = static_cast<std::int64_t>(tree.size());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const Quadrant& q = tree.leaves[i];
-    for (int e = 0; e < 4; ++e) {
-      EdgeProbe p[2];
-      edge_probes(q, e, p);
-      for (const EdgeProbe& probe : p) {
-        const std::int64_t j = tree.find_leaf_near(static_cast<std::size_t>(i), probe.x, probe.y);
-        if (j >= 0 && tree.leaves[j].level > q.level) masks[i] |= static_cast<std::uint8_t>(1u << e);
-      }
-    }
-  }
-  return masks;
-}
-
 void node_lattice_point(std::uint64_t key, std::uint32_t& x, std::uint32_t& y) {
   x = compact_bits(key);
   y = compact_bits(key >> 1);
 }
 
 ConformingMesh conform(const Quadtree& tree, TransitionStyle style) {
-  const std::vector<std::uint8_t> masks = split_masks(tree);
+  const LeafSides sides = leaf_sides(tree);
+  const std::vector<std::uint8_t>& masks = sides.split;
   const PatternNodes patterns(style);
-  const NodeNumbers numbers = number_nodes(tree, masks, patterns);
+  const NodeNumbers numbers = number_nodes(tree, sides, patterns);
   const auto n = static_cast<std::int64_t>(tree.size());
   // Where each leaf's cells and their node lists start.
   std::vector<std::uint32_t> cell_base(tree.size() + 1, 0), corner_base(tree.size() + 1, 0);

@@ -11,10 +11,6 @@
 
 namespace mixquad {
 
-// Bit e set when edge e of leaf i carries a midpoint node, i.e. a leaf across it (in either
-// half) is finer. The tree must be balanced.
-std::vector<std::uint8_t> split_masks(const Quadtree& tree);
-
 struct ConformingMesh {
   Mesh mesh;
   std::vector<std::uint64_t> node_key;  // per node: Morton key of its lattice point

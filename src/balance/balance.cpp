@@ -74,7 +74,15 @@ std::vector<SplitRequest> coarse_neighbours_of_level(const Quadtree& tree, int l
 
 std::size_t balance(Quadtree& tree, const Geometry& geometry) {
   std::size_t splits = 0;
-  for (int level = tree.max_level(); level >= 2; --level) {
+  auto min_level = [&tree] {
+    int m = kMaxLeafLevel;
+    for (const Quadrant& q : tree.leaves) m = std::min(m, int{q.level});
+    return m;
+  };
+  // Leaves of a level need a look only while some leaf is two levels coarser (splits only
+  // make leaves finer): a uniform -a tree is balanced at once.
+  int coarsest = min_level();
+  for (int level = tree.max_level(); level >= 2 && level >= coarsest + 2; --level) {
     const std::vector<SplitRequest> requests = coarse_neighbours_of_level(tree, level);
     if (requests.empty()) continue;
     Quadtree out;
@@ -93,6 +101,7 @@ std::size_t balance(Quadtree& tree, const Geometry& geometry) {
       }
     }
     tree = std::move(out);
+    coarsest = min_level();
   }
   return splits;
 }

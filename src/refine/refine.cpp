@@ -95,19 +95,26 @@ int wanted_level(const Quadtree& tree, std::size_t i, const Geometry& geometry, 
 // One pass: every leaf below its wanted level is replaced by its kept children. Children take
 // their parent's place, so the leaf array stays in Morton order.
 std::size_t refine_pass(Quadtree& tree, const Geometry& geometry, const RefinementRules& rules) {
+  // Which leaves split, first: a pass that splits none copies nothing, and one that does knows
+  // how many leaves it makes at most.
+  std::vector<char> splits_leaf(tree.size(), 0);
+  std::size_t splits = 0;
+  for (std::size_t i = 0; i < tree.size(); ++i) {
+    splits_leaf[i] = wanted_level(tree, i, geometry, rules) > tree.leaves[i].level;
+    splits += splits_leaf[i];
+  }
+  if (splits == 0) return 0;
   Quadtree out;
   out.lattice = tree.lattice;
-  out.reserve(tree.size());
+  out.reserve(std::min(tree.size() + 3 * splits, rules.max_leaves));
   ChildBuffer children;
-  std::size_t splits = 0;
   for (std::size_t i = 0; i < tree.size(); ++i) {
     const Quadrant& q = tree.leaves[i];
     const std::uint32_t* segs = tree.seg_id.data();
-    if (wanted_level(tree, i, geometry, rules) <= q.level) {
+    if (!splits_leaf[i]) {
       out.push(q, segs + tree.seg_offset[i], segs + tree.seg_offset[i + 1]);
       continue;
     }
-    ++splits;
     // Checked before the children are made: a level far too deep (-a 20 over a country) stops
     // here, with memory for the bound only.
     if (out.size() + (tree.size() - i) + 3 > rules.max_leaves) throw_mesh_too_large(rules.max_leaves);

@@ -161,9 +161,9 @@ std::uint8_t band_cell_level(const Quadtree& tree, const TriangulationResult& tr
 
 }  // namespace
 
-FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, const Geometry& geometry,
+FittedMesh fit_boundary(ConformingMesh&& conforming, const Quadtree& tree, const Geometry& geometry,
                         const BoundaryFitOptions& options) {
-  const Mesh& m = conforming.mesh;
+  Mesh& m = conforming.mesh;
   NodeInfos nodes = classify_nodes(conforming, tree, geometry);
   const std::vector<char> core = core_cells(m, tree, geometry, nodes, options.core_margin, options.snap_fraction);
   const CoreEdges core_edges = core_boundary(m, core, nodes);
@@ -198,11 +198,16 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
   }
   const std::vector<std::int32_t> band_region = band_regions(tri, band, m, tree, core, geometry);
   const std::vector<std::int32_t> core_region = core_cell_regions(m, core, nodes, geometry);
-  // The fitted mesh: core cells with their nodes renumbered, then the band's triangles.
+  // The fitted mesh: the core cells with their nodes renumbered in the order they first
+  // appear, then the band's triangles. The core cells close up in place in the conforming
+  // mesh's arrays, which the fitted mesh then takes over: the core is most of the mesh, and a
+  // copy of it would be the run's peak memory.
   FittedMesh fitted;
   Mesh& out = fitted.mesh;
   out.region_label.clear();
   for (const Region& r : geometry.boundary().regions) out.region_label.push_back(r.label);
+  out.xy.reserve(m.xy.size());
+  fitted.motion.reserve(m.num_nodes());
   std::vector<std::uint32_t> new_id(m.num_nodes(), kNone);
   auto map_node = [&](std::uint32_t n, NodeMotion motion) {
     if (new_id[n] == kNone) {
@@ -211,19 +216,42 @@ FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, 
     }
     return new_id[n];
   };
+  std::size_t kept = 0;
+  std::uint32_t begin = m.cell_offset[0];
   for (std::size_t c = 0; c < m.num_cells(); ++c) {
-    if (!core[c]) continue;
-    std::uint32_t ids[4];
-    // A core node on the boundary is either on the core's edge (the band gives it its motion
-    // below) or amid core cells on both sides of an interface: it stays where it is.
-    for (std::size_t k = 0; k < m.cell_size(c); ++k) {
-      const std::uint32_t n = m.cell_begin(c)[k];
-      const bool on_boundary = nodes[n].status == NodeStatus::OnBoundary;
-      ids[k] = map_node(n, NodeMotion{on_boundary ? NodeMotion::Kind::Fixed : NodeMotion::Kind::Free, 0, 0});
+    const std::uint32_t end = m.cell_offset[c + 1];
+    if (!core[c]) {
+      begin = end;
+      continue;
     }
-    out.add_cell(ids, ids + m.cell_size(c), m.cell_level[c], m.cell_leaf[c], region_index(core_region[c]));
-    ++fitted.core_cells;
+    // A core node on the boundary is either on the core's edge (the band gives it its motion
+    // below) or amid core cells on both sides of an interface: it stays where it is. Kept
+    // cells move forwards only, and each is read before it is written.
+    const std::uint32_t to = m.cell_offset[kept];
+    for (std::uint32_t k = 0; k < end - begin; ++k) {
+      const std::uint32_t n = m.cell_node[begin + k];
+      const bool on_boundary = nodes[n].status == NodeStatus::OnBoundary;
+      m.cell_node[to + k] = map_node(n, NodeMotion{on_boundary ? NodeMotion::Kind::Fixed : NodeMotion::Kind::Free, 0, 0});
+    }
+    m.cell_offset[kept + 1] = to + (end - begin);
+    m.cell_level[kept] = m.cell_level[c];
+    m.cell_leaf[kept] = m.cell_leaf[c];
+    m.cell_region[kept] = region_index(core_region[c]);
+    ++kept;
+    begin = end;
   }
+  fitted.core_cells = kept;
+  m.cell_offset.resize(kept + 1);
+  m.cell_node.resize(m.cell_offset.back());
+  m.cell_level.resize(kept);
+  m.cell_leaf.resize(kept);
+  m.cell_region.resize(kept);
+  out.cell_offset = std::move(m.cell_offset);
+  out.cell_node = std::move(m.cell_node);
+  out.cell_level = std::move(m.cell_level);
+  out.cell_leaf = std::move(m.cell_leaf);
+  out.cell_region = std::move(m.cell_region);
+  m.cell_offset = {0};
   std::vector<std::uint32_t> point_id(tri.points.size(), kNone);
   for (std::size_t t = 0; t < tri.triangles.size(); ++t) {
     const std::int32_t region = band_region[tri.region[t]];

@@ -40,7 +40,9 @@ struct FittedMesh {
   std::size_t boundary_points_added = 0;  // projections and splits on the input segments
 };
 
-FittedMesh fit_boundary(const ConformingMesh& conforming, const Quadtree& tree, const Geometry& geometry,
+// Takes the conforming mesh's cell arrays (the core cells stay where they are): what is left of
+// it is its nodes.
+FittedMesh fit_boundary(ConformingMesh&& conforming, const Quadtree& tree, const Geometry& geometry,
                         const BoundaryFitOptions& options);
 
 }  // namespace mixquad

@@ -212,13 +212,17 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   check_invariant([&] { return std::is_sorted(tree.keys.begin(), tree.keys.end()) && is_balanced(tree); }, "balance",
                   "leaves sorted and 2:1 balanced");
   clock.begin("conform");
-  ConformingMesh conforming = conform(tree, options.transitions);
+  std::optional<ConformingMesh> conforming = conform(tree, options.transitions);
   clock.lap("conform");
-  check_invariant([&] { return check_mesh(conforming.mesh).valid(); }, "conform", "a valid conforming mesh");
+  check_invariant([&] { return check_mesh(conforming->mesh).valid(); }, "conform", "a valid conforming mesh");
   // Fits the boundary and smooths the band, on the band options given (then the test hook).
+  // The conforming mesh goes once it is fitted (else it is the run's peak memory beside the
+  // fitted one) and is made again for a second fit.
   auto fitted_mesh = [&](const BoundaryFitOptions& band) {
+    if (!conforming) conforming = conform(tree, options.transitions);
     enter("fit boundary");
-    FittedMesh fitted = fit_boundary(conforming, tree, geometry, band);
+    FittedMesh fitted = fit_boundary(std::move(*conforming), tree, geometry, band);
+    conforming.reset();
     clock.lap("fit boundary");
     // Smooth the band's triangles, pair them into quads, smooth again.
     clock.begin("smooth");
@@ -251,7 +255,7 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   if (options.fit_boundary) {
     result.mesh = fitted_mesh(options.band);
   } else {
-    result.mesh = options.all_quad ? split_into_quads(conforming.mesh, {}).mesh : std::move(conforming.mesh);
+    result.mesh = options.all_quad ? split_into_quads(conforming->mesh, {}).mesh : std::move(conforming->mesh);
     if (options.before_check) options.before_check(result.mesh);
   }
   if (options.check && !checked(result.mesh)) {

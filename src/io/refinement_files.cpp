@@ -1,8 +1,6 @@
 // The quadtree file (.oct), block regions (.reg) and element lists: readers and the writer.
-#include <iomanip>
-#include <ostream>
 
-#include "atomic_file.hpp"
+#include "output_file.hpp"
 #include "mixquad/refinement_files.hpp"
 #include "core/lattice.hpp"
 #include "text_lines.hpp"
@@ -109,9 +107,7 @@ void read_element_leaves(TextLines& text, int after_line, QuadtreeSnapshot& s) {
 }  // namespace
 
 void write_quadtree_file(const QuadtreeSnapshot& s, const std::string& path) {
-  detail::AtomicFile file(path);
-  std::ostream& out = file.stream();
-  out << std::setprecision(17);
+  detail::OutputFile out(path);
   out << kQuadtreeMagic << ' ' << kQuadtreeFileVersion << '\n'
       << "# lattice: origin x, origin y, root size, roots along x and y; a lattice unit is root size / 2^"
       << kMaxDepth << "\n"
@@ -122,7 +118,7 @@ void write_quadtree_file(const QuadtreeSnapshot& s, const std::string& path) {
   out << "# per mesh element, in mesh order: the leaf (0-based) it lies in\n"
       << "elements " << s.element_leaf.size() << '\n';
   for (const std::uint32_t leaf : s.element_leaf) out << leaf << '\n';
-  file.commit();
+  out.commit();
 }
 
 QuadtreeSnapshot read_quadtree_file(const std::string& path) {

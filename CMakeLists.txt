@@ -94,6 +94,7 @@ add_library(mixquad
   src/mesh/domain_check.cpp
   src/mesh/quality_floors.cpp
   src/pipeline/domain.cpp
+  src/pipeline/limits.cpp
   src/pipeline/pipeline.cpp
   src/pipeline/report_json.cpp
 )

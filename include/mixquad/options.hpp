@@ -15,9 +15,17 @@ namespace mixquad {
 struct QuadtreeSnapshot;
 struct Mesh;
 
-// Default bound on the mesh size (--max-elements). The largest meshes measured cost about
-// 500 bytes per element at their peak, so 25 million elements stay near 12 GB.
-constexpr std::size_t kDefaultMaxElements = 25'000'000;
+// Peak memory per element, measured (peak RSS over elements): -a meshes 147-164 bytes
+// (classic_pie -a 11 and -a 13, 3.7 and 59 million elements), -s meshes about 300 (Chile -s 13,
+// 1.7 million: 315; the 100k-vertex noisy circle -s 9, 0.44 million: 435, its input's share).
+constexpr std::size_t kPeakBytesPerElement = 300;
+// Node and corner indices are 32-bit: a mesh has at most a billion elements or so.
+constexpr std::size_t kMaxElementsLimit = std::size_t{1} << 30;
+constexpr std::size_t kMinDefaultMaxElements = 1'000'000;
+// The default bound on the mesh size (--max-elements): as many elements as 80 % of this
+// machine's memory (or its control group's limit) holds at kPeakBytesPerElement, within
+// [kMinDefaultMaxElements, kMaxElementsLimit]. About 68 million on 24 GiB.
+std::size_t default_max_elements();
 
 // A run that would make a mesh larger than Options::max_elements stops with this error as
 // soon as the quadtree outgrows the bound, before the mesh's memory is spent.
@@ -128,7 +136,7 @@ struct Options {
 
   // Stop (ResourceLimitError) when the quadtree has more leaves than this: every leaf gives at
   // least one element.
-  std::size_t max_elements = kDefaultMaxElements;
+  std::size_t max_elements = default_max_elements();
 
   // Re-meshing (-c FILE.oct): start from this quadtree instead of the root grid, and refine
   // the leaves of the listed elements of its mesh (-l LIST) exactly one level.

@@ -63,8 +63,9 @@ po::options_description describe_options() {
       ("verify-predicates", po::bool_switch(),
        "decide every geometric query with the kernel and with exact arithmetic; report disagreements per stage")
       ("quiet", po::bool_switch(), "print nothing but warnings and errors")
-      ("max-elements", po::value<std::string>()->value_name("N")->default_value(std::to_string(kDefaultMaxElements)),
-       "stop with an error, before the memory is spent, when the mesh would have more than N elements");
+      ("max-elements", po::value<std::string>()->value_name("N")->default_value(std::to_string(default_max_elements())),
+       "stop with an error, before the memory is spent, when the mesh would have more than N elements (default: what "
+       "80 % of this machine's memory holds)");
   po::options_description r("Refinement (all combine: a quadrant takes the highest level asked of it)");
   r.add_options()
       ("block,b", po::value<std::string>()->value_name("FILE"),
@@ -261,8 +262,9 @@ Request parse_command_line(int argc, const char* const* argv) {
   parse_refinement(vm, r);
   const std::string max_elements = vm["max-elements"].as<std::string>();
   const double bound = parse_number(max_elements, "--max-elements");
-  if (bound < 1 || bound != std::floor(bound) || bound > 1e15)
-    throw UsageError{"--max-elements " + max_elements + ": give a whole number of elements, at least 1"};
+  if (bound < 1 || bound != std::floor(bound) || bound > static_cast<double>(kMaxElementsLimit))
+    throw UsageError{"--max-elements " + max_elements + ": give a whole number of elements, from 1 to " +
+                     std::to_string(kMaxElementsLimit)};
   r.options.max_elements = static_cast<std::size_t>(bound);
   return r;
 }

@@ -23,7 +23,7 @@ struct RefinementRules {
   // The other modes (-b, -r, -w, size field, -l); not owned.
   std::vector<const LevelRequest*> requests;
   // More leaves than this stop refinement with ResourceLimitError.
-  std::size_t max_leaves = kDefaultMaxElements;
+  std::size_t max_leaves = default_max_elements();
   // No leaf is split beyond this level (Lattice::finest_resolvable_level: deeper cells would
   // be too few ulps wide for their points to be distinct doubles).
   int level_cap = kMaxLeafLevel;

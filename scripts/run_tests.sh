@@ -10,7 +10,10 @@ build=${1:-$here/build}
 "$here/scripts/install_deps.sh"
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMIXQUAD_BUILD_BENCHMARKS=ON
 cmake --build "$build" -j2
-ctest --test-dir "$build" --output-on-failure -j2
+# Two tests at a time on two cores, each on one thread: OpenMP's idle threads spin, and with
+# two threads a test CTest took 686 s against 508 s before the stages ran in parallel.
+# cli_thread_determinism sets its own thread counts.
+OMP_NUM_THREADS=1 ctest --test-dir "$build" --output-on-failure -j2
 fuzz_seconds=${MIXQUAD_FUZZ_SECONDS:-15}
 case $fuzz_seconds in
   '' | *[!0-9]*) echo "run_tests: MIXQUAD_FUZZ_SECONDS must be a whole number of seconds" >&2; exit 2 ;;

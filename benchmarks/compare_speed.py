@@ -8,26 +8,27 @@ seconds, microseconds per element and peak resident memory. Prints a Markdown ta
 mixquad runs with 1 and 2 OpenMP threads; its seconds are its pipeline's (reading done to the
 mesh checked, --report-json's total_seconds). Gmsh runs its quad-dominant mode
 (Frontal-Delaunay with simple recombination) and its triangle mode (Frontal-Delaunay); its
-seconds are its own "Done meshing 2D" wall time, its size the one that gives about mixquad's
-element count (one run at diagonal / 30, then one at the size scaled by the square root of
-the count ratio). The reference program's seconds are its whole run's (it has no stage
+seconds are its own "Done meshing 2D" wall time, its size the one that gives mixquad's element
+count within 15 % (from diagonal / 30, scaled by the square root of the count ratio, at most
+four runs). The reference program's seconds are its whole run's (it has no stage
 times). Peak memory is /usr/bin/time's maximum resident set, whole process, for every
 program. Without a reference copy its rows are left out, with a note.
 """
-import argparse, json, math, os, re, subprocess, sys, tempfile, time
+import argparse, contextlib, io, json, math, os, re, subprocess, sys, tempfile, time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import compare_gmsh  # noqa: E402  (write_geo, bbox_diagonal)
 
-# (input, mixquad options): -a meshes of a million elements and more, -s meshes where the band is most of the work.
+# (input, mixquad options): an -a mesh of a quarter million elements (Gmsh's quad-dominant
+# mode takes a minute there and grows faster than linearly), -s meshes where the band is most
+# of the work.
 CASES = [
-    ("classic_pie_mixedquadtree", ["-a", "10"]),
-    ("classic_pie_mixedquadtree", ["-a", "11"]),
+    ("classic_pie_mixedquadtree", ["-a", "9"]),
     ("geo_switzerland_50m", ["-s", "10"]),
-    ("glyph_A_dejavusans", ["-s", "10"]),
+    ("glyph_A_dejavusans", ["-s", "9"]),
 ]
-QUICK_CASES = [("classic_pie_mixedquadtree", ["-a", "9"]), ("geo_switzerland_50m", ["-s", "8"])]
+QUICK_CASES = [("classic_pie_mixedquadtree", ["-a", "7"]), ("geo_switzerland_50m", ["-s", "7"])]
 
 
 def timed(cmd, env=None, timeout=3600):
@@ -57,16 +58,21 @@ def gmsh_once(poly, size, quads, work):
         open(geo, "w").write(text)
     out, _, peak = timed(["gmsh", geo, "-2", "-format", "msh22", "-o", msh])
     seconds = float(re.findall(r"Done meshing 2D \(Wall ([0-9.eE+-]+)s", out)[-1])
-    mesh = compare_gmsh.meshio.read(msh)
+    with contextlib.redirect_stdout(io.StringIO()):  # meshio talks on stdout
+        mesh = compare_gmsh.meshio.read(msh)
     elements = sum(len(block.data) for block in mesh.cells if block.type in ("triangle", "quad"))
     return elements, seconds, peak
 
 
 def run_gmsh(poly, target, quads, work):
+    """Gmsh at the size whose element count is within 15 % of target (at most four runs)."""
     size = compare_gmsh.bbox_diagonal(poly) / 30.0
-    elements, _, _ = gmsh_once(poly, size, quads, work)
-    size *= math.sqrt(max(elements, 1) / target)
-    return gmsh_once(poly, size, quads, work)
+    for _ in range(4):
+        run = gmsh_once(poly, size, quads, work)
+        if abs(math.log(max(run[0], 1) / target)) < math.log(1.15):
+            break
+        size *= math.sqrt(max(run[0], 1) / target)
+    return run
 
 
 def run_reference(reference, poly, opts, work):

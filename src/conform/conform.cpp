@@ -114,18 +114,22 @@ struct NodeNumbers {
   std::size_t count = 0;
 };
 
-// The number of the node at lattice point (x, y), seen from leaf i.
+constexpr std::uint32_t kNoNumber = 0xFFFFFFFFu;
+
+// The number of the node at lattice point (x, y), seen from leaf i; kNoNumber when no leaf
+// owns it and it is no orphan, or its owner does not use it (an unbalanced tree). It runs in
+// parallel loops, which must not throw: the caller does.
 std::uint32_t node_number(const Quadtree& tree, const std::vector<std::uint8_t>& masks, const PatternNodes& patterns,
                           const NodeNumbers& numbers, std::size_t i, std::uint32_t x, std::uint32_t y) {
   const std::int64_t j = tree.find_leaf_near(i, x, y);
   if (j < 0) {
     const std::uint64_t key = morton_key(x, y);
     const auto at = std::lower_bound(numbers.orphan_key.begin(), numbers.orphan_key.end(), key);
+    if (at == numbers.orphan_key.end() || *at != key) return kNoNumber;
     return numbers.orphan_node[static_cast<std::size_t>(at - numbers.orphan_key.begin())];
   }
   const int local = owned_local_at(tree.leaves[j], x, y);
-  if (local < 0 || !(patterns.used[masks[j]] >> local & 1))
-    throw std::logic_error("conform: a node is not used by the leaf that owns it (the tree is not balanced)");
+  if (local < 0 || !(patterns.used[masks[j]] >> local & 1)) return kNoNumber;
   return numbers.node_base[j] + patterns.owned_rank[masks[j]][local];
 }
 
@@ -211,7 +215,8 @@ ConformingMesh conform(const Quadtree& tree, TransitionStyle style) {
     node_lattice_point(numbers.orphan_key[k], x, y);
     place_node(numbers.orphan_node[k], x, y);
   }
-#pragma omp parallel for schedule(static)
+  bool unnumbered = false;
+#pragma omp parallel for schedule(static) reduction(|| : unnumbered)
   for (std::int64_t i = 0; i < n; ++i) {
     const Quadrant& q = tree.leaves[i];
     const std::uint16_t used = patterns.used[masks[i]];
@@ -226,6 +231,7 @@ ConformingMesh conform(const Quadtree& tree, TransitionStyle style) {
         place_node(id[local], x, y);
       } else {
         id[local] = node_number(tree, masks, patterns, numbers, static_cast<std::size_t>(i), x, y);
+        unnumbered = unnumbered || id[local] == kNoNumber;
       }
     }
     const TransitionPattern& p = transition_pattern(style, masks[i]);
@@ -238,6 +244,7 @@ ConformingMesh conform(const Quadtree& tree, TransitionStyle style) {
       mesh.cell_leaf[c] = static_cast<std::uint32_t>(i);
     }
   }
+  if (unnumbered) throw std::logic_error("conform: a node has no owning leaf that uses it (the tree is not balanced)");
   return out;
 }
 

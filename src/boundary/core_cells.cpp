@@ -81,7 +81,7 @@ double local_cell_size(const Quadtree& tree, const Point2& p) {
 
 namespace {
 
-// What the leaves around a node are (bits of NeighbourKinds).
+// What the leaves around a node are: bits of a node's kind.
 enum NeighbourKind : std::uint8_t { kNextToInside = 1, kNextToOutside = 2, kNextToCrossing = 4 };
 
 // The kinds of the four leaves around every node. Nodes and leaves are both in Morton order,

@@ -282,7 +282,7 @@ ActivePart active_part(const Mesh& mesh, const std::vector<NodeMotion>& motion, 
   return part;
 }
 
-SmoothStats smooth_every_cell(Mesh& mesh, const Boundary& boundary, const std::vector<NodeMotion>& motion,
+SmoothStats smooth_active_nodes(Mesh& mesh, const Boundary& boundary, const std::vector<NodeMotion>& motion,
                               const std::vector<char>& active, int iterations, double search_below,
                               const SlideCheck& may_slide_to) {
   SmoothingState st{node_cells(mesh), std::vector<double>(mesh.num_cells(), 1.0), {},
@@ -334,10 +334,10 @@ SmoothStats smooth(Mesh& mesh, const Boundary& boundary, const std::vector<NodeM
                    const std::vector<char>& active, int iterations, double search_below, const SlideCheck& may_slide_to) {
   if (iterations <= 0) return {};
   if (std::all_of(active.begin(), active.end(), [](char a) { return a != 0; }))
-    return smooth_every_cell(mesh, boundary, motion, active, iterations, search_below, may_slide_to);
+    return smooth_active_nodes(mesh, boundary, motion, active, iterations, search_below, may_slide_to);
   ActivePart part = active_part(mesh, motion, active);
   const SmoothStats stats =
-      smooth_every_cell(part.mesh, boundary, part.motion, part.active, iterations, search_below, may_slide_to);
+      smooth_active_nodes(part.mesh, boundary, part.motion, part.active, iterations, search_below, may_slide_to);
   for (std::size_t k = 0; k < part.node.size(); ++k) {
     mesh.xy[2 * part.node[k]] = part.mesh.xy[2 * k];
     mesh.xy[2 * part.node[k] + 1] = part.mesh.xy[2 * k + 1];

@@ -7,7 +7,6 @@
 #include <limits>
 #include <sstream>
 
-#include "core/parallel_sort.hpp"
 #include "geometry/geometry.hpp"
 #include "mesh/mesh_edges.hpp"
 #include "mixquad/quality.hpp"
@@ -57,6 +56,36 @@ bool is_degenerate(const Mesh& mesh, std::size_t c) {
   return false;
 }
 
+// Sorts points by x, then y: bucketed by x first (a counting sort; the bucket of x is monotone
+// in x), then each bucket sorted on its own, the buckets on the threads. The result is
+// std::sort's: equal points are the same values. A quadtree mesh's nodes stand in columns of
+// one x, so a bucket is about one column, which fits the cache.
+void sort_by_x_then_y(std::vector<std::pair<double, double>>& pos) {
+  if (pos.size() < 2) return;
+  double xmin = pos[0].first, xmax = xmin;
+  for (const auto& p : pos) {
+    xmin = std::min(xmin, p.first);
+    xmax = std::max(xmax, p.first);
+  }
+  const std::size_t buckets = pos.size() / 8 + 1;
+  const double scale = xmax > xmin ? static_cast<double>(buckets) / (xmax - xmin) : 0.0;
+  auto bucket_of = [&](double x) {
+    const double t = (x - xmin) * scale;
+    return t >= 1.0 ? std::min(buckets - 1, static_cast<std::size_t>(t)) : std::size_t{0};  // NaN too: 0
+  };
+  std::vector<std::size_t> start(buckets + 1, 0);
+  for (const auto& p : pos) ++start[bucket_of(p.first) + 1];
+  for (std::size_t b = 1; b <= buckets; ++b) start[b] += start[b - 1];
+  std::vector<std::pair<double, double>> sorted(pos.size());
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+  for (const auto& p : pos) sorted[fill[bucket_of(p.first)]++] = p;
+  const auto count = static_cast<std::int64_t>(buckets);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::int64_t b = 0; b < count; ++b)
+    std::sort(sorted.begin() + static_cast<std::ptrdiff_t>(start[b]), sorted.begin() + static_cast<std::ptrdiff_t>(start[b + 1]));
+  pos = std::move(sorted);
+}
+
 // Nodes at the same position or within the tolerance (at least kDuplicateNodeUlps ulps of the
 // largest coordinate) of another node (counted once each but the first of a cluster).
 std::size_t count_duplicate_nodes(const Mesh& mesh, double length_tolerance) {
@@ -67,7 +96,7 @@ std::size_t count_duplicate_nodes(const Mesh& mesh, double length_tolerance) {
     largest = std::max({largest, std::abs(pos[i].first), std::abs(pos[i].second)});
   }
   const double tolerance = std::max(length_tolerance, kDuplicateNodeUlps * std::numeric_limits<double>::epsilon() * largest);
-  parallel_sort(pos);
+  sort_by_x_then_y(pos);
   // Runs of one x (the columns of a quadtree mesh are thousands of nodes long): in its own run
   // a node's nearest later node is the next one; later runs within the tolerance in x are
   // searched for a y within it.

@@ -75,7 +75,8 @@ void print_predicate_checks(const mixquad::MeshStats& s) {
 // rewritten in place four times a second, and is cleared when meshing ends.
 class ProgressLine {
  public:
-  explicit ProgressLine(bool enabled) {
+  // all_quad: the run has the stage "split into quads" too.
+  ProgressLine(bool enabled, bool all_quad) : stages_(all_quad ? 8 : 7) {
     if (enabled) thread_ = std::thread([this] { show(); });
   }
   ~ProgressLine() {
@@ -93,7 +94,8 @@ class ProgressLine {
 
  private:
   void show() {
-    static const char* const kStages[] = {"root grid", "refine", "balance", "conform", "fit boundary", "smooth", "check"};
+    static const char* const kStages[] = {"root grid", "refine", "balance", "conform", "fit boundary", "smooth",
+                                          "split into quads", "check"};
     const auto start = std::chrono::steady_clock::now();
     bool shown = false;
     std::unique_lock<std::mutex> lock(mutex_);
@@ -102,13 +104,16 @@ class ProgressLine {
       if (seconds < 2.0) continue;
       const char* name = stage_.load();
       const auto at = std::find_if(std::begin(kStages), std::end(kStages), [&](const char* s) { return std::string(s) == name; });
-      std::fprintf(stderr, "\rmixquad: %s (stage %d of 7), %.0f s\033[K", name,
-                   static_cast<int>(at - std::begin(kStages)) + 1, seconds);
+      // The mixed mode has no split: its check is its seventh stage.
+      int number = static_cast<int>(at - std::begin(kStages)) + 1;
+      if (stages_ == 7 && number == 8) number = 7;
+      std::fprintf(stderr, "\rmixquad: %s (stage %d of %d), %.0f s\033[K", name, number, stages_, seconds);
       shown = true;
     }
     if (shown) std::fputs("\r\033[K", stderr);
   }
 
+  const int stages_;
   std::atomic<const char*> stage_{"root grid"};
   std::thread thread_;
   std::mutex mutex_;
@@ -145,7 +150,7 @@ int run(const mixquad::cli::Request& request, mixquad::RunOutcome& outcome, mixq
   mixquad::Options options = mixquad::cli::load_meshing_options(request);
   if (std::getenv("MIXQUAD_TEST_BREAK_MESH")) options.before_check = reverse_first_cell;
   {
-    ProgressLine progress(!request.quiet && isatty(STDERR_FILENO));
+    ProgressLine progress(!request.quiet && isatty(STDERR_FILENO), options.all_quad);
     options.progress = [&progress](const char* stage) { progress.stage(stage); };
     result = mixquad::generate_mesh(domain, options);
     options.progress = nullptr;

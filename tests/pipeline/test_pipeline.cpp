@@ -126,6 +126,33 @@ TEST(Pipeline, AMeshThatFailsTheCheckIsNeverReturned) {
   EXPECT_FALSE(check_fitted_mesh(broken.mesh, domain).valid());
 }
 
+// A band that fails the check on doubles is made again with exact constructions, from a
+// conforming mesh made again (the first fit consumed it): here the first fit's mesh is broken
+// on purpose, the second comes back valid, with the warning, and equal to a run that never
+// failed but for the exact band.
+TEST(Pipeline, AFailedBandIsMadeAgainWithExactConstructions) {
+  Options options;
+  options.surface_level = 5;
+  const Domain domain = Domain::from_file(test::source_dir() + "/data/a.poly", options);
+  int fits = 0;
+  options.before_check = [&fits](Mesh& mesh) {
+    if (fits++ == 0)
+      std::reverse(mesh.cell_node.begin() + mesh.cell_offset[0], mesh.cell_node.begin() + mesh.cell_offset[1]);
+  };
+  const MeshResult retried = generate_mesh(domain, options);
+  EXPECT_EQ(fits, 2);
+  EXPECT_TRUE(retried.stats.check.valid());
+  ASSERT_FALSE(retried.stats.warnings.empty());
+  EXPECT_NE(retried.stats.warnings.back().find("exact constructions"), std::string::npos) << retried.stats.warnings.back();
+
+  Options exact = options;
+  exact.before_check = nullptr;
+  exact.band.exact_constructions = true;
+  const MeshResult direct = generate_mesh(domain, exact);
+  EXPECT_EQ(retried.mesh.xy, direct.mesh.xy);
+  EXPECT_EQ(retried.mesh.cell_node, direct.mesh.cell_node);
+}
+
 // Options::band reaches the band: without Delaunay refinement of the band (a floor of 0
 // degrees) glyph A's worst angle drops, and a larger core margin changes the mesh.
 TEST(Pipeline, BandOptionsReachTheBand) {

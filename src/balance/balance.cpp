@@ -74,14 +74,9 @@ std::vector<SplitRequest> coarse_neighbours_of_level(const Quadtree& tree, int l
 
 std::size_t balance(Quadtree& tree, const Geometry& geometry) {
   std::size_t splits = 0;
-  auto min_level = [&tree] {
-    int m = kMaxLeafLevel;
-    for (const Quadrant& q : tree.leaves) m = std::min(m, int{q.level});
-    return m;
-  };
   // Leaves of a level need a look only while some leaf is two levels coarser (splits only
   // make leaves finer): a uniform -a tree is balanced at once.
-  int coarsest = min_level();
+  int coarsest = tree.min_level();
   for (int level = tree.max_level(); level >= 2 && level >= coarsest + 2; --level) {
     const std::vector<SplitRequest> requests = coarse_neighbours_of_level(tree, level);
     if (requests.empty()) continue;
@@ -101,20 +96,21 @@ std::size_t balance(Quadtree& tree, const Geometry& geometry) {
       }
     }
     tree = std::move(out);
-    coarsest = min_level();
+    coarsest = tree.min_level();
   }
   return splits;
 }
 
 bool is_balanced(const Quadtree& tree) {
-  for (std::size_t i = 0; i < tree.size(); ++i)
+  for (std::size_t i = 0; i < tree.size(); ++i) {
+    const Quadrant& q = tree.leaves[i];
     for (int e = 0; e < 4; ++e) {
-      const Quadrant& q = tree.leaves[i];
       EdgeProbe p[2];
       edge_probes(q, e, p);
       const std::int64_t j = tree.find_leaf_near(i, p[0].x, p[0].y);
       if (j >= 0 && tree.leaves[j].level + 1 < q.level) return false;
     }
+  }
   return true;
 }
 

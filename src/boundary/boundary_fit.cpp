@@ -11,6 +11,7 @@
 #include "core/disjoint_sets.hpp"
 #include "core/measures.hpp"
 #include "geometry/constrained_triangulation.hpp"
+#include "mesh/keep_cells.hpp"
 #include "mesh/mesh_edges.hpp"
 
 namespace mixquad {
@@ -216,36 +217,15 @@ FittedMesh fit_boundary(ConformingMesh&& conforming, const Quadtree& tree, const
     }
     return new_id[n];
   };
-  std::size_t kept = 0;
-  std::uint32_t begin = m.cell_offset[0];
-  for (std::size_t c = 0; c < m.num_cells(); ++c) {
-    const std::uint32_t end = m.cell_offset[c + 1];
-    if (!core[c]) {
-      begin = end;
-      continue;
-    }
-    // A core node on the boundary is either on the core's edge (the band gives it its motion
-    // below) or amid core cells on both sides of an interface: it stays where it is. Kept
-    // cells move forwards only, and each is read before it is written.
-    const std::uint32_t to = m.cell_offset[kept];
-    for (std::uint32_t k = 0; k < end - begin; ++k) {
-      const std::uint32_t n = m.cell_node[begin + k];
-      const bool on_boundary = nodes[n].status == NodeStatus::OnBoundary;
-      m.cell_node[to + k] = map_node(n, NodeMotion{on_boundary ? NodeMotion::Kind::Fixed : NodeMotion::Kind::Free, 0, 0});
-    }
-    m.cell_offset[kept + 1] = to + (end - begin);
-    m.cell_level[kept] = m.cell_level[c];
-    m.cell_leaf[kept] = m.cell_leaf[c];
-    m.cell_region[kept] = region_index(core_region[c]);
-    ++kept;
-    begin = end;
-  }
-  fitted.core_cells = kept;
-  m.cell_offset.resize(kept + 1);
-  m.cell_node.resize(m.cell_offset.back());
-  m.cell_level.resize(kept);
-  m.cell_leaf.resize(kept);
-  m.cell_region.resize(kept);
+  // A core node on the boundary is either on the core's edge (the band gives it its motion
+  // below) or amid core cells on both sides of an interface: it stays where it is.
+  fitted.core_cells = keep_cells(
+      m, [&](std::size_t c) { return core[c] != 0; },
+      [&](std::uint32_t n) {
+        const bool on_boundary = nodes[n].status == NodeStatus::OnBoundary;
+        return map_node(n, NodeMotion{on_boundary ? NodeMotion::Kind::Fixed : NodeMotion::Kind::Free, 0, 0});
+      },
+      [&](std::size_t c) { return region_index(core_region[c]); });
   out.cell_offset = std::move(m.cell_offset);
   out.cell_node = std::move(m.cell_node);
   out.cell_level = std::move(m.cell_level);

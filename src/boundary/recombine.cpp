@@ -1,6 +1,7 @@
 #include "boundary/recombine.hpp"
 
 #include "core/measures.hpp"
+#include "mesh/keep_cells.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -88,35 +89,21 @@ void recombine_triangles(const std::vector<double>& xy, const std::vector<std::a
 std::size_t recombine_band(Mesh& mesh, double min_quad_jacobian, const KeptEdge& kept) {
   // The band's triangles leave the mesh, the other cells close up in place (in order), and the
   // recombined cells come back at the end: no copy of the mesh, whose core is most of it.
+  std::vector<char> in_band(mesh.num_cells(), 0);
   std::vector<std::array<std::uint32_t, 3>> band;
   std::vector<std::uint32_t> band_region;
   std::vector<std::uint8_t> band_level;
-  std::size_t cells_kept = 0;
-  std::uint32_t begin = mesh.cell_offset[0];
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
-    const std::uint32_t end = mesh.cell_offset[c + 1];
-    const std::uint32_t* n = mesh.cell_node.data() + begin;
-    if (mesh.cell_leaf[c] == kNoLeaf && end - begin == 3) {
-      band.push_back({n[0], n[1], n[2]});
-      band_region.push_back(mesh.cell_region[c]);
-      band_level.push_back(mesh.cell_level[c]);
-    } else {
-      // Forward copies: a kept cell moves to an earlier place or stays.
-      const std::uint32_t to = mesh.cell_offset[cells_kept];
-      std::copy(n, n + (end - begin), mesh.cell_node.begin() + to);
-      mesh.cell_offset[cells_kept + 1] = to + (end - begin);
-      mesh.cell_level[cells_kept] = mesh.cell_level[c];
-      mesh.cell_leaf[cells_kept] = mesh.cell_leaf[c];
-      mesh.cell_region[cells_kept] = mesh.cell_region[c];
-      ++cells_kept;
-    }
-    begin = end;
+    in_band[c] = mesh.cell_leaf[c] == kNoLeaf && mesh.cell_size(c) == 3;
+    if (!in_band[c]) continue;
+    const std::uint32_t* n = mesh.cell_begin(c);
+    band.push_back({n[0], n[1], n[2]});
+    band_region.push_back(mesh.cell_region[c]);
+    band_level.push_back(mesh.cell_level[c]);
   }
-  mesh.cell_offset.resize(cells_kept + 1);
-  mesh.cell_node.resize(mesh.cell_offset.back());
-  mesh.cell_level.resize(cells_kept);
-  mesh.cell_leaf.resize(cells_kept);
-  mesh.cell_region.resize(cells_kept);
+  keep_cells(
+      mesh, [&](std::size_t c) { return !in_band[c]; }, [](std::uint32_t n) { return n; },
+      [&mesh](std::size_t c) { return mesh.cell_region[c]; });
   PolygonList cells;
   recombine_triangles(mesh.xy, band, band_region, min_quad_jacobian, cells, kept);
   const std::uint8_t level = band_level.empty() ? 0 : *std::max_element(band_level.begin(), band_level.end());

@@ -69,6 +69,11 @@ LeafSides leaf_sides(const Quadtree& tree) {
 // does (a balanced tree's corner there is the leaf's corner or the midpoint of an edge the
 // finer leaves beyond split), so owning numbers every node once, in leaf order.
 constexpr int kOwnedLocal[4] = {0, 4, 7, 8};
+constexpr bool is_owned_local(int n) {
+  for (const int owned : kOwnedLocal)
+    if (owned == n) return true;
+  return false;
+}
 // The other local nodes, on the top and right edges: some other leaf owns them.
 constexpr int kForeignLocal[5] = {1, 2, 3, 5, 6};
 
@@ -225,8 +230,7 @@ ConformingMesh conform(const Quadtree& tree, TransitionStyle style) {
       if (!(used >> local & 1)) continue;
       std::uint32_t x, y;
       local_node(q, local, x, y);
-      const bool owned = local == 0 || local == 4 || local == 7 || local == kCentreNode;
-      if (owned) {
+      if (is_owned_local(local)) {
         id[local] = numbers.node_base[i] + patterns.owned_rank[masks[i]][local];
         place_node(id[local], x, y);
       } else {

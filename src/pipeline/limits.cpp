@@ -26,10 +26,14 @@ std::size_t usable_memory_bytes() {
 
 }  // namespace
 
+// Every Options asks (its member's default): the memory is looked up once.
 std::size_t default_max_elements() {
-  const std::size_t memory = usable_memory_bytes();
-  if (memory == 0) return kMinDefaultMaxElements;
-  return std::clamp(memory / 10 * 8 / kPeakBytesPerElement, kMinDefaultMaxElements, kMaxElementsLimit);
+  static const std::size_t bound = [] {
+    const std::size_t memory = usable_memory_bytes();
+    if (memory == 0) return kMinDefaultMaxElements;
+    return std::clamp(memory / 10 * 8 / kPeakBytesPerElement, kMinDefaultMaxElements, kMaxElementsLimit);
+  }();
+  return bound;
 }
 
 }  // namespace mixquad

@@ -104,6 +104,12 @@ int Quadtree::max_level() const {
   return m;
 }
 
+int Quadtree::min_level() const {
+  int m = kMaxLeafLevel;
+  for (const Quadrant& q : leaves) m = std::min(m, int{q.level});
+  return m;
+}
+
 void Quadtree::push(const Quadrant& q, const std::uint32_t* segs_begin, const std::uint32_t* segs_end) {
   leaves.push_back(q);
   keys.push_back(morton_key(q.x, q.y));

@@ -106,6 +106,7 @@ struct Quadtree {
     return find_leaf(lx, ly);
   }
   int max_level() const;
+  int min_level() const;  // kMaxLeafLevel for an empty tree
   void reserve(std::size_t n) {
     leaves.reserve(n);
     keys.reserve(n);

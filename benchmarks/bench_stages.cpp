@@ -5,6 +5,8 @@
 //   stages      domain (read, validate, AABB tree), root grid (classify the root cells),
 //               refine (split, classifying each child), balance, conform (closure), fit
 //               boundary, smooth, write (legacy VTK)
+//   check       a separate case: the checker (check_fitted_mesh) alone on the case's mesh, made
+//               once (issue 11 asks it under a tenth of the meshing time)
 //   classify    a separate case: classify the final quadtree's leaves from scratch, as
 //               re-meshing from NAME.oct does (the point-in-domain and segment/box predicates)
 //   mixquad_bench_stages [--benchmark_filter=...]      (see benchmarks/kernel_table.py)
@@ -125,6 +127,38 @@ void bench_classify(benchmark::State& state, const Case& c, mixquad::Kernel kern
   state.counters["leaves"] = static_cast<double>(in.leaves.size());
 }
 
+// The mesh of a case, made once per case (Google Benchmark calls a case several times).
+struct CheckInput {
+  mixquad::Domain domain;
+  mixquad::Mesh mesh;
+};
+
+const CheckInput& check_input(const std::string& file, const Case& c) {
+  static std::map<std::string, std::unique_ptr<CheckInput>> cache;
+  std::unique_ptr<CheckInput>& entry = cache[file + levels_label(c)];
+  if (!entry) {
+    mixquad::Options options = options_for(c, mixquad::Kernel::Epick);
+    options.check = false;
+    mixquad::Domain domain = mixquad::Domain::from_file(file, options);
+    mixquad::Mesh mesh = mixquad::generate_mesh(domain, options).mesh;
+    entry = std::make_unique<CheckInput>(CheckInput{std::move(domain), std::move(mesh)});
+  }
+  return *entry;
+}
+
+void bench_check(benchmark::State& state, const Case& c) {
+  const std::string file = input_path(c.input);
+  if (!std::filesystem::exists(file)) return state.SkipWithError(("missing input " + file).c_str());
+  const CheckInput& in = check_input(file, c);
+  for (auto _ : state) {
+    const mixquad::MeshCheckReport report = mixquad::check_fitted_mesh(in.mesh, in.domain);
+    if (!report.valid()) return state.SkipWithError(("the mesh fails the check: " + report.problems()).c_str());
+  }
+  state.counters["elements"] = static_cast<double>(in.mesh.num_cells());
+  state.counters["elements_per_second"] =
+      benchmark::Counter(static_cast<double>(in.mesh.num_cells()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
 void register_cases() {
   // A glyph, a country outline and a large synthetic input, each at a coarse and a fine level.
   const Case cases[] = {
@@ -149,8 +183,18 @@ void register_cases() {
   }
 }
 
+// The checker on a million-element -a mesh and on a fitted -s mesh.
+void register_check_cases() {
+  const Case cases[] = {{"classic_pie_mixedquadtree.poly", 10, 10}, {"geo_switzerland_50m.poly", 0, 12}};
+  for (const Case& c : cases)
+    benchmark::RegisterBenchmark(("check/" + std::filesystem::path(c.input).stem().string() + "/" + levels_label(c)).c_str(),
+                                 [c](benchmark::State& s) { bench_check(s, c); })
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+}
+
 // Registered before main runs (static initialisation), so BENCHMARK_MAIN sees the cases.
-const bool registered = (register_cases(), true);
+const bool registered = (register_cases(), register_check_cases(), true);
 
 }  // namespace
 

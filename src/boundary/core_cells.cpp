@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/measures.hpp"
+#include "core/parallel.hpp"
 
 namespace mixquad {
 
@@ -90,7 +91,7 @@ enum NeighbourKind : std::uint8_t { kNextToInside = 1, kNextToOutside = 2, kNext
 std::vector<std::uint8_t> neighbour_kinds(const ConformingMesh& cm, const Quadtree& tree) {
   std::vector<std::uint8_t> kinds(cm.mesh.num_nodes(), 0);
   const auto count = static_cast<std::int64_t>(kinds.size());
-#pragma omp parallel
+#pragma omp parallel if (count >= kMinParallelItems)
   {
     std::int64_t hint = -1;
 #pragma omp for schedule(static)

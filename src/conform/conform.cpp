@@ -5,6 +5,7 @@
 
 #include "balance/balance.hpp"
 #include "conform/transition_patterns.hpp"
+#include "core/parallel.hpp"
 
 namespace mixquad {
 
@@ -41,7 +42,7 @@ struct LeafSides {
 LeafSides leaf_sides(const Quadtree& tree) {
   LeafSides sides{std::vector<std::uint8_t>(tree.size(), 0), std::vector<char>(tree.size(), 0)};
   const auto n = static_cast<std::int64_t>(tree.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
   for (std::int64_t i = 0; i < n; ++i) {
     const auto hint = static_cast<std::size_t>(i);
     const Quadrant& q = tree.leaves[i];
@@ -142,7 +143,7 @@ NodeNumbers number_nodes(const Quadtree& tree, const LeafSides& sides, const Pat
   const std::vector<std::uint8_t>& masks = sides.split;
   const auto n = static_cast<std::int64_t>(tree.size());
   NodeNumbers numbers;
-#pragma omp parallel
+#pragma omp parallel if (n >= kMinParallelItems)
   {
     std::vector<std::uint64_t> orphans;
 #pragma omp for schedule(static) nowait
@@ -221,7 +222,7 @@ ConformingMesh conform(const Quadtree& tree, TransitionStyle style) {
     place_node(numbers.orphan_node[k], x, y);
   }
   bool unnumbered = false;
-#pragma omp parallel for schedule(static) reduction(|| : unnumbered)
+#pragma omp parallel for schedule(static) reduction(|| : unnumbered) if (n >= kMinParallelItems)
   for (std::int64_t i = 0; i < n; ++i) {
     const Quadrant& q = tree.leaves[i];
     const std::uint16_t used = patterns.used[masks[i]];

@@ -30,6 +30,19 @@ inline Point2 cell_centroid(const Mesh& m, std::size_t c) {
   return centroid;
 }
 
+// The signed area of the polygon nodes[0..n) (positive counter-clockwise): the shoelace about
+// the first node, whose smaller products cancel less far from the origin.
+inline double polygon_signed_area(const double* xy, const std::uint32_t* nodes, std::size_t n) {
+  const double ox = xy[2 * nodes[0]], oy = xy[2 * nodes[0] + 1];
+  double twice = 0.0;
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    const double ax = xy[2 * nodes[k]] - ox, ay = xy[2 * nodes[k] + 1] - oy;
+    const double bx = xy[2 * nodes[k + 1]] - ox, by = xy[2 * nodes[k + 1] + 1] - oy;
+    twice += ax * by - ay * bx;
+  }
+  return 0.5 * twice;
+}
+
 inline double distance(const Point2& a, const Point2& b) { return std::hypot(b.x - a.x, b.y - a.y); }
 
 // The distance from p to the segment a-b (to a where the segment has no length).

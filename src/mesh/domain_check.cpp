@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -34,6 +36,51 @@ void visit_edge_loops(std::size_t num_nodes, const std::vector<std::array<std::u
   for (std::uint32_t n = 0; n < num_nodes; ++n)
     if (degree[n] != 0) visit(n, degree[n], sets.find(n) == n);
 }
+
+// A few points, looked up by position in an open-addressing table (a node's lookup is a hash
+// and a probe or two, where a search of the sorted points took a branch per halving).
+class PointTable {
+ public:
+  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
+
+  explicit PointTable(const std::vector<std::pair<double, double>>& points) : points_(points) {
+    while (slot_.size() < 2 * points.size() + 2) slot_.resize(2 * slot_.size(), npos);
+    mask_ = slot_.size() - 1;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      std::size_t s = hash(points[i].first, points[i].second);
+      while (slot_[s] != npos) s = (s + 1) & mask_;
+      slot_[s] = i;
+    }
+  }
+
+  // The index of the point at (x, y) (equal as doubles: 0 and -0 are one), or npos.
+  std::size_t find(double x, double y) const {
+    for (std::size_t s = hash(x, y);; s = (s + 1) & mask_) {
+      const std::size_t i = slot_[s];
+      if (i == npos || (points_[i].first == x && points_[i].second == y)) return i;
+    }
+  }
+
+ private:
+  std::size_t hash(double x, double y) const {
+    auto bits = [](double v) {
+      v += 0.0;  // -0 becomes 0, which compares equal to it
+      std::uint64_t u;
+      std::memcpy(&u, &v, sizeof u);
+      return u;
+    };
+    auto mix = [](std::uint64_t h) {  // splitmix64's finalizer: every bit moves every bit
+      h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
+      h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
+      return h ^ (h >> 31);
+    };
+    return static_cast<std::size_t>(mix(bits(x) ^ mix(bits(y)))) & mask_;
+  }
+
+  const std::vector<std::pair<double, double>>& points_;
+  std::vector<std::size_t> slot_ = std::vector<std::size_t>(4, npos);
+  std::size_t mask_ = 3;
+};
 
 // Loops formed by the boundary edges, and the nodes that do not have exactly two of them.
 void boundary_loops(const Mesh& m, const std::vector<std::array<std::uint32_t, 2>>& edges, MeshCheckReport& r) {
@@ -246,17 +293,18 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
     if (off) ++r.nodes_off_boundary;
   }
 
-  // Every feature vertex must be a node, exactly: the few features are sorted and each node
-  // looked up among them (no sort of the whole mesh's nodes).
+  // Every feature vertex must be a node, exactly: each node is looked up among the few features
+  // (no sort of the whole mesh's nodes).
   std::vector<std::pair<double, double>> features;
   for (std::size_t v = 0; v < b.points.size(); ++v)
     if (b.is_feature[v]) features.emplace_back(b.points[v].x, b.points[v].y);
   std::sort(features.begin(), features.end());
   features.erase(std::unique(features.begin(), features.end()), features.end());
+  const PointTable feature_table(features);
   std::vector<char> found(features.size(), 0);
   for (std::size_t n = 0; n < mesh.num_nodes(); ++n) {
-    const auto at = std::lower_bound(features.begin(), features.end(), std::make_pair(mesh.xy[2 * n], mesh.xy[2 * n + 1]));
-    if (at != features.end() && *at == std::make_pair(mesh.xy[2 * n], mesh.xy[2 * n + 1])) found[at - features.begin()] = 1;
+    const std::size_t at = feature_table.find(mesh.xy[2 * n], mesh.xy[2 * n + 1]);
+    if (at != PointTable::npos) found[at] = 1;
   }
   r.missing_features = static_cast<std::size_t>(std::count(found.begin(), found.end(), 0));
 

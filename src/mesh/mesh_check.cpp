@@ -7,6 +7,8 @@
 #include <limits>
 #include <sstream>
 
+#include "core/measures.hpp"
+#include "core/parallel.hpp"
 #include "geometry/geometry.hpp"
 #include "mesh/mesh_edges.hpp"
 #include "mixquad/quality.hpp"
@@ -19,93 +21,105 @@ double cross(const double* o, const double* a, const double* b) {
   return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
 }
 
-bool has_reflex_corner(const Mesh& mesh, std::size_t c) {
-  const std::uint32_t* n = mesh.cell_begin(c);
-  const std::size_t k = mesh.cell_size(c);
-  for (std::size_t i = 0; i < k; ++i)
-    if (cross(&mesh.xy[2 * n[(i + k - 1) % k]], &mesh.xy[2 * n[i]], &mesh.xy[2 * n[(i + 1) % k]]) <= 0) return true;
-  return false;
+double squared_distance(const double* a, const double* b) {
+  return (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]);
 }
 
-// No element at all, whatever its orientation (meshcheck.py's definition, plus flat corners):
-// a repeated node, a zero-length edge, an area of at most 1e-12 times the longest edge
-// squared, or a corner of 0 or 180 degrees.
-bool is_degenerate(const Mesh& mesh, std::size_t c) {
-  const std::uint32_t* n = mesh.cell_begin(c);
-  const std::size_t k = mesh.cell_size(c);
+enum class CellFault { None, Degenerate, Inverted, Nonconvex };
+
+// What is wrong with the cell nodes[0..k), in one pass along its edges. Degenerate is no element
+// at all, whatever its orientation (meshcheck.py's definition, plus flat corners): a repeated
+// node, a zero-length edge, an area of at most 1e-12 times the longest edge squared, or a corner
+// of 0 or 180 degrees. Otherwise a cell of no positive area is inverted, and a polygon with a
+// corner that does not turn left is not convex. A corner's cross product from its two edges,
+// (o - a) x (b - o), is exactly minus (a - o) x (b - o) in doubles (negation is exact), and at a
+// corner that is not flat its sign is the turn's.
+CellFault cell_fault(const double* xy, const std::uint32_t* nodes, std::size_t k) {
   for (std::size_t i = 1; i < k; ++i)
-    if (std::find(n, n + i, n[i]) != n + i) return true;
+    if (std::find(nodes, nodes + i, nodes[i]) != nodes + i) return CellFault::Degenerate;
+  const double* o = &xy[2 * nodes[0]];
+  const double* last = &xy[2 * nodes[k - 1]];
+  double in_x = o[0] - last[0], in_y = o[1] - last[1];  // the edge into corner o
+  double in2 = in_x * in_x + in_y * in_y;
   double longest2 = 0;
+  bool flat_corner = false, reflex_corner = false;
   for (std::size_t i = 0; i < k; ++i) {
-    const double* a = &mesh.xy[2 * n[i]];
-    const double* b = &mesh.xy[2 * n[(i + 1) % k]];
-    const double len2 = (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]);
-    if (len2 == 0) return true;
-    longest2 = std::max(longest2, len2);
+    const double* b = &xy[2 * nodes[i + 1 < k ? i + 1 : 0]];
+    const double out_x = b[0] - o[0], out_y = b[1] - o[1];
+    const double out2 = out_x * out_x + out_y * out_y;
+    if (out2 == 0) return CellFault::Degenerate;
+    longest2 = std::max(longest2, out2);
+    const double turn = in_x * out_y - in_y * out_x;
+    flat_corner = flat_corner || turn * turn <= 1e-24 * in2 * out2;  // |sine| <= 1e-12
+    reflex_corner = reflex_corner || turn <= 0;
+    o = b;
+    in_x = out_x, in_y = out_y, in2 = out2;
   }
-  if (std::abs(cell_signed_area(mesh, c)) <= 1e-12 * longest2) return true;
-  for (std::size_t i = 0; i < k; ++i) {
-    const double* o = &mesh.xy[2 * n[i]];
-    const double* a = &mesh.xy[2 * n[(i + k - 1) % k]];
-    const double* b = &mesh.xy[2 * n[(i + 1) % k]];
-    const double la2 = (a[0] - o[0]) * (a[0] - o[0]) + (a[1] - o[1]) * (a[1] - o[1]);
-    const double lb2 = (b[0] - o[0]) * (b[0] - o[0]) + (b[1] - o[1]) * (b[1] - o[1]);
-    const double x = cross(o, a, b);
-    if (x * x <= 1e-24 * la2 * lb2) return true;  // |sine| <= 1e-12
-  }
-  return false;
+  const double area = polygon_signed_area(xy, nodes, k);
+  if (std::abs(area) <= 1e-12 * longest2 || flat_corner) return CellFault::Degenerate;
+  if (area <= 0) return CellFault::Inverted;
+  return k > 3 && reflex_corner ? CellFault::Nonconvex : CellFault::None;
 }
 
-// Sorts points by x, then y: bucketed by x first (a counting sort; the bucket of x is monotone
-// in x), then each bucket sorted on its own, the buckets on the threads. The result is
-// std::sort's: equal points are the same values. A quadtree mesh's nodes stand in columns of
-// one x, so a bucket is about one column, which fits the cache.
-void sort_by_x_then_y(std::vector<std::pair<double, double>>& pos) {
-  if (pos.size() < 2) return;
-  double xmin = pos[0].first, xmax = xmin;
-  for (const auto& p : pos) {
-    xmin = std::min(xmin, p.first);
-    xmax = std::max(xmax, p.first);
+// The nodes' positions sorted by x, then y: bucketed by x first (a counting sort; the bucket of
+// x is monotone in x), then each bucket sorted on its own, the buckets on the threads. The
+// result is std::sort's: equal points are the same values. A quadtree mesh's nodes stand in
+// columns of one x, so a bucket is about one column, which fits the cache, and comes sorted
+// where the nodes are numbered in Morton order (in a column of one x, that is the order of y):
+// the counting sort keeps the nodes' order.
+std::vector<std::pair<double, double>> sorted_positions(const Mesh& mesh) {
+  const std::size_t n = mesh.num_nodes();
+  std::vector<std::pair<double, double>> sorted(n);
+  if (n < 2) {
+    if (n == 1) sorted[0] = {mesh.xy[0], mesh.xy[1]};
+    return sorted;
   }
-  const std::size_t buckets = pos.size() / 8 + 1;
+  const double* xy = mesh.xy.data();
+  const auto [xmin, xmax] = [&] {
+    double lo = xy[0], hi = lo;
+    for (std::size_t i = 0; i < n; ++i) lo = std::min(lo, xy[2 * i]), hi = std::max(hi, xy[2 * i]);
+    return std::make_pair(lo, hi);
+  }();
+  const std::size_t buckets = n / 8 + 1;
   const double scale = xmax > xmin ? static_cast<double>(buckets) / (xmax - xmin) : 0.0;
   auto bucket_of = [&](double x) {
     const double t = (x - xmin) * scale;
     return t >= 1.0 ? std::min(buckets - 1, static_cast<std::size_t>(t)) : std::size_t{0};  // NaN too: 0
   };
-  std::vector<std::size_t> start(buckets + 1, 0);
-  for (const auto& p : pos) ++start[bucket_of(p.first) + 1];
-  for (std::size_t b = 1; b <= buckets; ++b) start[b] += start[b - 1];
-  std::vector<std::pair<double, double>> sorted(pos.size());
-  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-  for (const auto& p : pos) sorted[fill[bucket_of(p.first)]++] = p;
+  // Counted into end[b] and summed, end[b] is where bucket b ends; nodes are put at --end[b],
+  // last node first, which keeps their order and leaves end[b] where bucket b begins.
+  std::vector<std::uint32_t> end(buckets + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++end[bucket_of(xy[2 * i])];
+  for (std::size_t b = 1; b <= buckets; ++b) end[b] += end[b - 1];
+  for (std::size_t i = n; i-- > 0;) sorted[--end[bucket_of(xy[2 * i])]] = {xy[2 * i], xy[2 * i + 1]};
+  end[buckets] = static_cast<std::uint32_t>(n);
+  const std::vector<std::uint32_t>& start = end;
   const auto count = static_cast<std::int64_t>(buckets);
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::int64_t b = 0; b < count; ++b)
-    std::sort(sorted.begin() + static_cast<std::ptrdiff_t>(start[b]), sorted.begin() + static_cast<std::ptrdiff_t>(start[b + 1]));
-  pos = std::move(sorted);
+#pragma omp parallel for schedule(dynamic, 256) if (count * 8 >= kMinParallelItems)
+  for (std::int64_t b = 0; b < count; ++b) {
+    const auto first = sorted.begin() + start[b];
+    const auto last = sorted.begin() + start[b + 1];
+    if (!std::is_sorted(first, last)) std::sort(first, last);
+  }
+  return sorted;
 }
 
 // Nodes at the same position or within the tolerance (at least kDuplicateNodeUlps ulps of the
 // largest coordinate) of another node (counted once each but the first of a cluster).
 std::size_t count_duplicate_nodes(const Mesh& mesh, double length_tolerance) {
-  std::vector<std::pair<double, double>> pos(mesh.num_nodes());
   double largest = 0;
-  for (std::size_t i = 0; i < pos.size(); ++i) {
-    pos[i] = {mesh.xy[2 * i], mesh.xy[2 * i + 1]};
-    largest = std::max({largest, std::abs(pos[i].first), std::abs(pos[i].second)});
-  }
+  for (const double v : mesh.xy) largest = std::max(largest, std::abs(v));
   const double tolerance = std::max(length_tolerance, kDuplicateNodeUlps * std::numeric_limits<double>::epsilon() * largest);
-  sort_by_x_then_y(pos);
+  const std::vector<std::pair<double, double>> pos = sorted_positions(mesh);
   // Runs of one x (the columns of a quadtree mesh are thousands of nodes long): in its own run
   // a node's nearest later node is the next one; later runs within the tolerance in x are
   // searched for a y within it.
-  std::vector<std::size_t> run_end(pos.size());
+  std::vector<std::uint32_t> run_end(pos.size());
   for (std::size_t i = pos.size(); i-- > 0;)
-    run_end[i] = i + 1 < pos.size() && pos[i + 1].first == pos[i].first ? run_end[i + 1] : i + 1;
+    run_end[i] = i + 1 < pos.size() && pos[i + 1].first == pos[i].first ? run_end[i + 1] : static_cast<std::uint32_t>(i + 1);
   std::size_t duplicates = 0;
   const auto count = static_cast<std::int64_t>(pos.size());
-#pragma omp parallel for schedule(static) reduction(+ : duplicates)
+#pragma omp parallel for schedule(static) reduction(+ : duplicates) if (count >= kMinParallelItems)
   for (std::int64_t k = 0; k < count; ++k) {
     const auto i = static_cast<std::size_t>(k);
     const auto [x, y] = pos[i];
@@ -121,56 +135,109 @@ std::size_t count_duplicate_nodes(const Mesh& mesh, double length_tolerance) {
   return duplicates;
 }
 
-// Nodes strictly inside boundary edges, found with a uniform grid over the nodes.
+// Whether node p lies strictly inside the edge a-b: within the tolerance of the edge's inside
+// (meshcheck.py's rule: strictly closer than it to the edge, farther from both ends), or
+// exactly on it between its ends.
+bool hangs_on_edge(const double* p, const double* a, const double* b, double tolerance) {
+  const double len2 = squared_distance(a, b);
+  const double t = ((p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1])) / len2;
+  if (t <= 0 || t >= 1) return false;
+  const double len = std::sqrt(len2);
+  const double off = std::abs(cross(a, b, p)) / len;
+  if (off < tolerance && t * len > tolerance && (1 - t) * len > tolerance) return true;
+  if (off > 1e-12 * len) return false;
+  const bool between = std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0]) &&
+                       std::min(a[1], b[1]) <= p[1] && p[1] <= std::max(a[1], b[1]);
+  return between && exact_orientation(Point2{a[0], a[1]}, Point2{b[0], b[1]}, Point2{p[0], p[1]}) == 0;
+}
+
+// The boundary edges in a uniform grid: cell (i, j) lists the edges whose box, widened by the
+// tolerance, overlaps it, so that a node is tested against the edges of its own cell only.
+class EdgeGrid {
+ public:
+  EdgeGrid(const Mesh& mesh, const std::vector<std::array<std::uint32_t, 2>>& edges, double tolerance)
+      : mesh_(mesh), edges_(edges), tolerance_(tolerance) {
+    x0_ = y0_ = std::numeric_limits<double>::infinity();
+    x1_ = y1_ = -x0_;
+    for (const auto& e : edges)
+      for (const std::uint32_t v : e) {
+        x0_ = std::min(x0_, mesh.xy[2 * v]);
+        x1_ = std::max(x1_, mesh.xy[2 * v]);
+        y0_ = std::min(y0_, mesh.xy[2 * v + 1]);
+        y1_ = std::max(y1_, mesh.xy[2 * v + 1]);
+      }
+    x0_ -= tolerance;
+    y0_ -= tolerance;
+    x1_ += tolerance;
+    y1_ += tolerance;
+    // About one cell an edge; fewer where long edges would each cover many cells.
+    for (g_ = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(edges.size())))); ; g_ = (g_ + 1) / 2) {
+      per_x_ = g_ / std::max(x1_ - x0_, 1e-300);
+      per_y_ = g_ / std::max(y1_ - y0_, 1e-300);
+      std::size_t entries = 0;
+      for (std::uint32_t e = 0; e < edges.size(); ++e) {
+        const std::array<int, 4> r = cells_of(e);
+        entries += std::size_t(r[2] - r[0] + 1) * std::size_t(r[3] - r[1] + 1);
+      }
+      if (g_ == 1 || entries <= 32 * edges.size()) break;
+    }
+    start_.assign(std::size_t(g_) * g_ + 1, 0);
+    auto for_each_entry = [&](auto&& visit) {
+      for (std::uint32_t e = 0; e < edges.size(); ++e) {
+        const std::array<int, 4> r = cells_of(e);
+        for (int cy = r[1]; cy <= r[3]; ++cy)
+          for (int cx = r[0]; cx <= r[2]; ++cx) visit(std::size_t(cy) * g_ + cx, e);
+      }
+    };
+    for_each_entry([&](std::size_t cell, std::uint32_t) { ++start_[cell + 1]; });
+    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+    entry_.resize(start_.back());
+    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+    for_each_entry([&](std::size_t cell, std::uint32_t e) { entry_[fill[cell]++] = e; });
+  }
+
+  // The boundary edges node v hangs on.
+  std::size_t hanging_count(std::uint32_t v) const {
+    const double* p = &mesh_.xy[2 * v];
+    if (!(x0_ <= p[0] && p[0] <= x1_ && y0_ <= p[1] && p[1] <= y1_)) return 0;  // beyond every edge's box
+    const std::size_t cell = std::size_t(cell_y(p[1])) * g_ + cell_x(p[0]);
+    std::size_t count = 0;
+    for (std::uint32_t k = start_[cell]; k < start_[cell + 1]; ++k) {
+      const std::array<std::uint32_t, 2>& e = edges_[entry_[k]];
+      if (v != e[0] && v != e[1]) count += hangs_on_edge(p, &mesh_.xy[2 * e[0]], &mesh_.xy[2 * e[1]], tolerance_);
+    }
+    return count;
+  }
+
+ private:
+  int cell_x(double x) const { return std::clamp(static_cast<int>((x - x0_) * per_x_), 0, g_ - 1); }
+  int cell_y(double y) const { return std::clamp(static_cast<int>((y - y0_) * per_y_), 0, g_ - 1); }
+  // The cells edge e's widened box overlaps: x from, y from, x to, y to.
+  std::array<int, 4> cells_of(std::uint32_t e) const {
+    const double* a = &mesh_.xy[2 * edges_[e][0]];
+    const double* b = &mesh_.xy[2 * edges_[e][1]];
+    return {cell_x(std::min(a[0], b[0]) - tolerance_), cell_y(std::min(a[1], b[1]) - tolerance_),
+            cell_x(std::max(a[0], b[0]) + tolerance_), cell_y(std::max(a[1], b[1]) + tolerance_)};
+  }
+
+  const Mesh& mesh_;
+  const std::vector<std::array<std::uint32_t, 2>>& edges_;
+  double tolerance_;
+  double x0_, y0_, x1_, y1_;  // the edges' box, widened by the tolerance
+  double per_x_ = 1, per_y_ = 1;  // cells per unit of length
+  int g_ = 1;
+  std::vector<std::uint32_t> start_, entry_;
+};
+
+// Pairs of a node and a boundary edge it lies strictly inside (hangs on).
 std::size_t count_hanging_nodes(const Mesh& mesh, const std::vector<std::array<std::uint32_t, 2>>& edges,
                                 double tolerance) {
-  const std::size_t n = mesh.num_nodes();
-  if (n == 0 || edges.empty()) return 0;
-  double xmin = mesh.xy[0], xmax = xmin, ymin = mesh.xy[1], ymax = ymin;
-  for (std::size_t i = 0; i < n; ++i) {
-    xmin = std::min(xmin, mesh.xy[2 * i]);
-    xmax = std::max(xmax, mesh.xy[2 * i]);
-    ymin = std::min(ymin, mesh.xy[2 * i + 1]);
-    ymax = std::max(ymax, mesh.xy[2 * i + 1]);
-  }
-  const int g = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(n))));
-  const double cw = std::max(xmax - xmin, 1e-300) / g, ch = std::max(ymax - ymin, 1e-300) / g;
-  auto cell_x = [&](double x) { return std::clamp(static_cast<int>((x - xmin) / cw), 0, g - 1); };
-  auto cell_y = [&](double y) { return std::clamp(static_cast<int>((y - ymin) / ch), 0, g - 1); };
-  std::vector<std::uint32_t> start(static_cast<std::size_t>(g) * g + 1, 0), order(n);
-  for (std::size_t i = 0; i < n; ++i) ++start[cell_y(mesh.xy[2 * i + 1]) * g + cell_x(mesh.xy[2 * i]) + 1];
-  for (std::size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) order[fill[cell_y(mesh.xy[2 * i + 1]) * g + cell_x(mesh.xy[2 * i])]++] = static_cast<std::uint32_t>(i);
-
+  if (mesh.num_nodes() == 0 || edges.empty()) return 0;
+  const EdgeGrid grid(mesh, edges, tolerance);
   std::size_t hanging = 0;
-  for (const auto& e : edges) {
-    const double* a = &mesh.xy[2 * e[0]];
-    const double* b = &mesh.xy[2 * e[1]];
-    const double len2 = (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]);
-    for (int cy = cell_y(std::min(a[1], b[1]) - tolerance); cy <= cell_y(std::max(a[1], b[1]) + tolerance); ++cy)
-      for (int cx = cell_x(std::min(a[0], b[0]) - tolerance); cx <= cell_x(std::max(a[0], b[0]) + tolerance); ++cx)
-        for (std::uint32_t k = start[cy * g + cx]; k < start[cy * g + cx + 1]; ++k) {
-          const std::uint32_t v = order[k];
-          if (v == e[0] || v == e[1]) continue;
-          const double* p = &mesh.xy[2 * v];
-          const double t = ((p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1])) / len2;
-          if (t <= 0 || t >= 1) continue;
-          // Within the tolerance of the edge's inside (meshcheck.py's rule: strictly closer than
-          // it to the edge, farther from both ends), or exactly on it between its ends.
-          const double len = std::sqrt(len2);
-          const double off = std::abs(cross(a, b, p)) / len;
-          if (off < tolerance && t * len > tolerance && (1 - t) * len > tolerance) {
-            ++hanging;
-            continue;
-          }
-          if (off > 1e-12 * len) continue;
-          const Point2 pa{a[0], a[1]}, pb{b[0], b[1]}, pp{p[0], p[1]};
-          const bool between = std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0]) &&
-                               std::min(a[1], b[1]) <= p[1] && p[1] <= std::max(a[1], b[1]);
-          if (between && exact_orientation(pa, pb, pp) == 0) ++hanging;
-        }
-  }
+  const auto nodes = static_cast<std::int64_t>(mesh.num_nodes());
+#pragma omp parallel for schedule(static) reduction(+ : hanging) if (nodes >= kMinParallelItems)
+  for (std::int64_t v = 0; v < nodes; ++v) hanging += grid.hanging_count(static_cast<std::uint32_t>(v));
   return hanging;
 }
 
@@ -214,12 +281,15 @@ MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, std::vecto
   MeshCheckReport r;
   std::size_t degenerate = 0, inverted = 0, nonconvex = 0;
   const auto cells = static_cast<std::int64_t>(mesh.num_cells());
-#pragma omp parallel for schedule(static) reduction(+ : degenerate, inverted, nonconvex)
+#pragma omp parallel for schedule(static) reduction(+ : degenerate, inverted, nonconvex) if (cells >= kMinParallelItems)
   for (std::int64_t c = 0; c < cells; ++c) {
     const auto cell = static_cast<std::size_t>(c);
-    if (is_degenerate(mesh, cell)) ++degenerate;
-    else if (cell_signed_area(mesh, cell) <= 0) ++inverted;
-    else if (mesh.cell_size(cell) > 3 && has_reflex_corner(mesh, cell)) ++nonconvex;
+    switch (cell_fault(mesh.xy.data(), mesh.cell_begin(cell), mesh.cell_size(cell))) {
+      case CellFault::Degenerate: ++degenerate; break;
+      case CellFault::Inverted: ++inverted; break;
+      case CellFault::Nonconvex: ++nonconvex; break;
+      case CellFault::None: break;
+    }
   }
   r.degenerate = degenerate;
   r.inverted = inverted;

@@ -9,53 +9,71 @@ namespace {
 // The edges of the kept cells bucketed by their lower node (a counting sort): bucket n is
 // entry[start[n] .. start[n + 1]), one entry per cell edge, encode(cell, lower node, other
 // node) each.
+template <class Entry>
 struct EdgeBuckets {
   std::vector<std::uint32_t> start;
-  std::vector<std::uint64_t> entry;
+  std::vector<Entry> entry;
 };
 
-template <class Encode>
-EdgeBuckets bucket_edges(const Mesh& mesh, const std::vector<char>* keep, Encode encode) {
-  EdgeBuckets buckets;
+template <class Entry, class Encode>
+EdgeBuckets<Entry> bucket_edges(const Mesh& mesh, const std::vector<char>* keep, Encode encode) {
+  EdgeBuckets<Entry> buckets;
   buckets.start.assign(mesh.num_nodes() + 1, 0);
   auto for_each_edge = [&](auto&& visit) {
     for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
       if (keep && !(*keep)[c]) continue;
       const std::uint32_t* n = mesh.cell_begin(c);
       const std::size_t k = mesh.cell_size(c);
-      for (std::size_t i = 0; i < k; ++i) visit(static_cast<std::uint32_t>(c), n[i], n[(i + 1) % k]);
+      for (std::size_t prev = k - 1, i = 0; i < k; prev = i++) visit(static_cast<std::uint32_t>(c), n[prev], n[i]);
     }
   };
+  // Counted into start[n + 1] and summed, start[n + 1] is where bucket n ends; each entry is
+  // then put at --start[lower + 1], which leaves start[n] where bucket n begins.
   std::vector<std::uint32_t>& start = buckets.start;
   for_each_edge([&](std::uint32_t, std::uint32_t a, std::uint32_t b) { ++start[std::min(a, b) + 1]; });
   for (std::size_t n = 1; n < start.size(); ++n) start[n] += start[n - 1];
   buckets.entry.resize(start.back());
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
   for_each_edge([&](std::uint32_t c, std::uint32_t a, std::uint32_t b) {
-    buckets.entry[fill[std::min(a, b)]++] = encode(c, a, b);
+    buckets.entry[--start[std::min(a, b) + 1]] = encode(c, a, b);
   });
+  // Bucket n went to start[n + 1]; shifting down by one puts it at start[n] again.
+  std::copy(start.begin() + 1, start.end(), start.begin());
+  start.back() = static_cast<std::uint32_t>(buckets.entry.size());
   return buckets;
 }
 
-}  // namespace
+// Sorts a bucket: by insertion where it holds a handful of entries, as most do (std::sort's
+// call and set-up cost more than the sort there).
+template <class Entry>
+void sort_bucket(Entry* first, Entry* last) {
+  if (last - first > 16) return std::sort(first, last);
+  for (Entry* i = first + (first != last); i < last; ++i) {
+    const Entry v = *i;
+    Entry* j = i;
+    for (; j != first && *(j - 1) > v; --j) *j = *(j - 1);
+    *j = v;
+  }
+}
 
-MeshEdges mesh_edges(const Mesh& mesh, const std::vector<char>* keep) {
-  // Each entry is (other node << 1 | the cell walks lower -> other).
-  EdgeBuckets buckets = bucket_edges(mesh, keep, [](std::uint32_t, std::uint32_t a, std::uint32_t b) {
-    return (std::uint64_t{std::max(a, b)} << 1) | (a < b ? 1u : 0u);
+// mesh_edges with entries of type Entry, each (other node - lower node) << 1 | (the cell walks
+// lower -> other): the order of the other node, and half the memory in 32 bits.
+template <class Entry>
+MeshEdges edges_with(const Mesh& mesh, const std::vector<char>* keep) {
+  EdgeBuckets<Entry> buckets = bucket_edges<Entry>(mesh, keep, [](std::uint32_t, std::uint32_t a, std::uint32_t b) {
+    return static_cast<Entry>((Entry{std::max(a, b) - std::min(a, b)} << 1) | (a < b ? 1u : 0u));
   });
   const std::vector<std::uint32_t>& start = buckets.start;
-  std::vector<std::uint64_t>& entry = buckets.entry;
+  std::vector<Entry>& entry = buckets.entry;
   MeshEdges out;
   for (std::uint32_t lo = 0; lo + 1 < start.size(); ++lo) {
-    std::uint64_t* first = entry.data() + start[lo];
-    std::uint64_t* last = entry.data() + start[lo + 1];
-    std::sort(first, last);
-    for (std::uint64_t* e = first; e != last;) {
-      std::uint64_t* group = e;
+    Entry* first = entry.data() + start[lo];
+    Entry* last = entry.data() + start[lo + 1];
+    sort_bucket(first, last);
+    for (Entry* e = first; e != last;) {
+      Entry* group = e;
       while (e != last && (*e >> 1) == (*group >> 1)) ++e;
       const std::ptrdiff_t uses = e - group;
-      const auto hi = static_cast<std::uint32_t>(*group >> 1);
+      const auto hi = static_cast<std::uint32_t>(lo + (*group >> 1));
       if (uses > 2 || (uses == 2 && (group[0] & 1) == (group[1] & 1))) ++out.bad;
       if (uses == 1) out.boundary.push_back((*group & 1) ? std::array<std::uint32_t, 2>{lo, hi}
                                                          : std::array<std::uint32_t, 2>{hi, lo});
@@ -64,9 +82,17 @@ MeshEdges mesh_edges(const Mesh& mesh, const std::vector<char>* keep) {
   return out;
 }
 
+}  // namespace
+
+MeshEdges mesh_edges(const Mesh& mesh, const std::vector<char>* keep) {
+  // A node difference and a direction bit fit 32 bits while the nodes number under 2^31.
+  return mesh.num_nodes() < (std::size_t{1} << 31) ? edges_with<std::uint32_t>(mesh, keep)
+                                                   : edges_with<std::uint64_t>(mesh, keep);
+}
+
 std::vector<SharedEdge> shared_edges(const Mesh& mesh, const std::vector<char>* keep) {
   // Each entry is (other node << 32 | cell).
-  EdgeBuckets buckets = bucket_edges(mesh, keep, [](std::uint32_t c, std::uint32_t a, std::uint32_t b) {
+  EdgeBuckets<std::uint64_t> buckets = bucket_edges<std::uint64_t>(mesh, keep, [](std::uint32_t c, std::uint32_t a, std::uint32_t b) {
     return (std::uint64_t{std::max(a, b)} << 32) | c;
   });
   std::vector<SharedEdge> out;
@@ -74,7 +100,7 @@ std::vector<SharedEdge> shared_edges(const Mesh& mesh, const std::vector<char>* 
     const std::size_t begin = buckets.start[lo], end = buckets.start[lo + 1];
     std::uint64_t* bucket = buckets.entry.data() + begin;  // end - begin entries (maybe none)
     const std::size_t n = end - begin;
-    std::sort(bucket, bucket + n);
+    sort_bucket(bucket, bucket + n);
     auto other = [&](std::size_t k) { return bucket[k] >> 32; };
     // A run of exactly two entries of one other node is an edge two cells share.
     for (std::size_t k = 0; k + 1 < n; ++k)

@@ -49,15 +49,7 @@ Corners corners(const Mesh& mesh, std::size_t cell) {
 }  // namespace
 
 double cell_signed_area(const Mesh& mesh, std::size_t cell) {
-  const std::size_t n = mesh.cell_size(cell);
-  const std::uint32_t* nodes = mesh.cell_begin(cell);
-  // Shoelace about the first node: smaller products, less cancellation far from the origin.
-  const Vec origin = node(mesh, nodes[0]);
-  double twice = 0.0;
-  for (std::size_t k = 1; k + 1 < n; ++k) {
-    twice += cross(node(mesh, nodes[k]) - origin, node(mesh, nodes[k + 1]) - origin);
-  }
-  return 0.5 * twice;
+  return polygon_signed_area(mesh.xy.data(), mesh.cell_begin(cell), mesh.cell_size(cell));
 }
 
 double cell_min_angle_deg(const Mesh& mesh, std::size_t cell) {

@@ -491,6 +491,37 @@ TEST(FittedMeshCheck, ASharpCornerThatIsNoNodeIsAMissingFeature) {
   }
 }
 
+TEST(FittedMeshCheck, AFeatureIsFoundAtAnEqualPositionWhateverTheSignOfZero) {
+  // The corner (0, 0) as the node (-0, -0): equal doubles, so the same point (the features are
+  // looked up by position, and -0 and 0 have different bits).
+  const Domain square = square_domain();
+  MeshBuilder b;
+  b.grid({0, 2, 4}, {0, 2, 4});
+  move_node(b.mesh(), {0, 0}, {-0.0, -0.0});
+  move_node(b.mesh(), {-0.0, -0.0}, {-0.0, -0.0});  // it is there, signs and all
+  expect_valid(check_fitted_mesh(b.mesh(), square));
+}
+
+TEST(FittedMeshCheck, ANodeOnAnyBoundaryEdgeOfAFineGridHangsOnIt) {
+  // A 64 x 64 grid of the square: 256 boundary edges, which the checker spreads over many
+  // cells of a grid of its own. A lone node at the middle of one boundary edge, here and there
+  // along the boundary, hangs on that edge (and is in no cell).
+  const Domain square = square_domain();
+  std::vector<double> lines;
+  for (int k = 0; k <= 64; ++k) lines.push_back(k / 16.0);
+  const double half = lines[1] / 2;
+  for (const Point2 lone : {Point2{half, 0}, Point2{lines[31] + half, 0}, Point2{4, lines[63] + half},
+                            Point2{lines[40] + half, 4}, Point2{0, lines[7] + half}}) {
+    MeshBuilder b;
+    b.grid(lines, lines);
+    expect_valid(check_fitted_mesh(b.mesh(), square));
+    b.node(lone.x, lone.y);
+    const MeshCheckReport r = check_fitted_mesh(b.mesh(), square);
+    EXPECT_EQ(r.hanging_nodes, 1u) << lone.x << ", " << lone.y;
+    EXPECT_EQ(r.unused_nodes, 1u) << lone.x << ", " << lone.y;
+  }
+}
+
 // The square [0,4]^2 with its bottom edge dented in at (2, 0.05) and its top edge bulged out
 // at (2, 4.05): both vertices nearly straight (182.9 and 177.1 degrees), no features; the
 // dent and the bulge have the same area, so the domain's area is 16.

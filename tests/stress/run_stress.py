@@ -26,13 +26,16 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import families  # noqa: E402
+import meshcheck_worker  # noqa: E402
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "regions"))
 
 MESHCHECK = os.path.join(families.SOURCE, "..", "shared", "tools", "meshcheck.py")
+WORKERS = threading.local()  # per job thread: its meshcheck.py worker process
 OPTION_SETS = [f"-s {s}" for s in range(2, 10)] + [f"-a {a} -s {s}" for a in range(2, 6) for s in (3, 5, 7, 9)]
 
 
@@ -65,9 +68,12 @@ def meshcheck_report(vtk, poly, by_face, tmp, timeout):
     against the face): a criterion fails if it fails in any face, the quality is the worst
     face's."""
     if not by_face:
-        m = subprocess.run(["/usr/bin/python3", MESHCHECK, vtk, "--input", poly, "--json"],
-                           capture_output=True, text=True, timeout=timeout)
-        return json.loads(m.stdout)
+        if not hasattr(WORKERS, "meshcheck"):
+            WORKERS.meshcheck = meshcheck_worker.MeshcheckWorker(MESHCHECK)
+        m = WORKERS.meshcheck.run([vtk, "--input", poly, "--json"], timeout)
+        if m["status"] not in (0, 1):
+            raise RuntimeError(f"meshcheck.py exit {m['status']}: {m['stderr'].strip()[-300:]}")
+        return json.loads(m["stdout"])
     import check_regions  # shapely and meshio: needed for multi-region cases only
     reports = list(check_regions.judge_regions(vtk, poly, MESHCHECK, tmp).values())
     merged = {"criteria": {k: all(r["criteria"][k] for r in reports) for k in reports[0]["criteria"]},

@@ -62,6 +62,19 @@ def main():
            [(0.2, 0.3), (0.2, 0.8), (0.5, 0.8), (0.5, 0.3)],
            [(0.5 + g, 0.3), (0.5 + g, 0.8), (0.8, 0.8), (0.8, 0.3)],
            [(0.5, g), (0.4, 0.1), (0.6, 0.1)]])
+    # Two triangular holes, the tip of one two ulps beside the middle of the other's edge (the
+    # near_touching_holes family of tests/robustness/test_predicate_families.cpp, cases 160 and
+    # 79): the tip's foot on that edge is a node, constructed two ulps from the tip's own walls.
+    write("tip_2ulps_from_edge.poly", "a hole's tip 1.9 ulps beside another hole's edge",
+          [[(0, 0), (1, 0), (1, 1), (0, 1)],
+           [(0.35, 0.35), (0.5910327197452363, 0.2836431765964166), (0.5872461086840102, 0.5336144981048467)],
+           [(0.4686230543420048, 0.4418072490524237), (0.42529542516677704, 0.6611761542100462),
+            (0.26713135271077015, 0.5387664888068149)]])
+    write("tip_2ulps_from_edge_offset_9.poly", "a hole's tip 2.1 ulps beside another hole's edge, at 9 from the origin",
+          [[(9, 9), (10, 9), (10, 10), (9, 10)],
+           [(9.35, 9.35), (9.53725350966511, 9.184361468498121), (9.643835517200682, 9.410503626597153)],
+           [(9.49691775860034, 9.38025181329858), (9.554527179935798, 9.59631003363142),
+            (9.358636835135345, 9.55597428256665)]])
     return 0
 
 

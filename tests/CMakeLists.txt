@@ -18,6 +18,7 @@ add_executable(mixquad_tests
   refine/test_refinement_modes.cpp
   property/test_random_domains.cpp
   robustness/test_robustness.cpp
+  robustness/test_predicate_families.cpp
   mesh/test_mesh_check.cpp
 )
 target_include_directories(mixquad_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -1,7 +1,9 @@
 // The library's own mesh validity checker: the properties meshcheck.py checks.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,6 +17,11 @@ class Domain;
 // Two nodes within this many ulps of the mesh's largest coordinate are one node twice (the
 // floor of meshcheck.py's length tolerance).
 constexpr double kDuplicateNodeUlps = 1.0;
+
+// The checker's duplicate tolerance: two nodes within it in x and in y are one node twice.
+inline double duplicate_node_tolerance(double length_tolerance, double largest_coordinate) {
+  return std::max(length_tolerance, kDuplicateNodeUlps * std::numeric_limits<double>::epsilon() * largest_coordinate);
+}
 
 struct MeshCheckReport {
   std::size_t inverted = 0;        // cells with signed area <= 0 (and not degenerate)

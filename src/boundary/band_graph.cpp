@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "core/measures.hpp"
+#include "mixquad/mesh_check.hpp"
 
 namespace mixquad {
 
@@ -92,6 +93,7 @@ ChainPoint on_chord(const BandContext& ctx, const ClosestPoint& c, double snap, 
 void add_vertex_feet(const BandContext& ctx, BandGraph& graph, std::vector<ChainPoint>& chain_points) {
   const Boundary& b = ctx.g.boundary();
   const Chords& chords = ctx.chords;
+  const double duplicates = duplicate_node_tolerance(length_tolerance(b), b.largest_coordinate());
   for (std::uint32_t v = 0; v < b.points.size(); ++v) {
     if (!chords.kept[v] || b.first_copy[v] != v) continue;  // a junction once
     const Point2& p = b.points[v];
@@ -105,9 +107,11 @@ void add_vertex_feet(const BandContext& ctx, BandGraph& graph, std::vector<Chain
       const double t = parameter_along(a, e, p);
       if (!(t > 0 && t < 1)) continue;
       const Point2 foot = point_along(a, e, t);
-      // Across a gap only: not beside a vertex of that wall (the next bend of the same curve).
+      // Across a gap only: not beside a vertex of that wall (the next bend of the same curve),
+      // and a node apart from the vertex by the checker's duplicate test.
       if (distance(p, foot) >= reach || distance(foot, a) <= reach || distance(foot, e) <= reach ||
-          !ctx.walls.clear_of_other_walls(foot, c))
+          !ctx.walls.clear_of_other_walls(foot, c, v) ||
+          std::max(std::abs(foot.x - p.x), std::abs(foot.y - p.y)) <= duplicates)
         continue;
       graph.points.push_back(TriangulationPoint{foot, c, chords.chord_end[c], t});
       graph.mesh_node.push_back(kNone);

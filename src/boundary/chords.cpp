@@ -99,7 +99,8 @@ Walls::Walls(const Geometry& g, const Chords& chords)
     : g_(g),
       chords_(chords),
       clearance_(std::max(kWallClearanceUlps * std::numeric_limits<double>::epsilon() * g.boundary().largest_coordinate(),
-                          2 * length_tolerance(g.boundary()))) {}
+                          2 * length_tolerance(g.boundary()))),
+      foot_clearance_(length_tolerance(g.boundary())) {}
 
 const std::vector<std::uint32_t>& Walls::segments_near(const Point2& p, double r) const {
   near_.clear();
@@ -111,6 +112,16 @@ bool Walls::clear_of_other_walls(const Point2& p, std::uint32_t c) const {
   const Boundary& b = g_.boundary();
   for (const std::uint32_t s : segments_near(p, clearance_))
     if (chords_.chord[s] != c && distance_to_segment(p, b.points[s], b.points[b.next[s]]) <= clearance_) return false;
+  return true;
+}
+
+bool Walls::clear_of_other_walls(const Point2& p, std::uint32_t c, std::uint32_t v) const {
+  const Boundary& b = g_.boundary();
+  for (const std::uint32_t s : segments_near(p, clearance_)) {
+    if (chords_.chord[s] == c) continue;
+    const bool at_v = b.first_copy[s] == b.first_copy[v] || b.first_copy[b.next[s]] == b.first_copy[v];
+    if (distance_to_segment(p, b.points[s], b.points[b.next[s]]) <= (at_v ? foot_clearance_ : clearance_)) return false;
+  }
   return true;
 }
 

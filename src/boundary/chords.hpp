@@ -39,6 +39,10 @@ class Walls {
   // a few ulps, its rounded position could fall onto or across that wall, or onto a vertex:
   // where walls come that close only input vertices and chords are used.
   bool clear_of_other_walls(const Point2& p, std::uint32_t c) const;
+  // The same for the foot p of vertex v on chord c, whose nearest other walls are v's own: from
+  // those p keeps more than the length tolerance only (not on them by the checker's measure,
+  // nor across them once rounded), so that a vertex two ulps above a wall still gets its foot.
+  bool clear_of_other_walls(const Point2& p, std::uint32_t c, std::uint32_t v) const;
 
   // The width of the channel or spike p (on chord c) lies in, up to `reach`: the distance to
   // the nearest other wall running alongside (within 30 degrees of parallel) whose nearest
@@ -53,6 +57,7 @@ class Walls {
   const Geometry& g_;
   const Chords& chords_;
   double clearance_;                          // see clear_of_other_walls
+  double foot_clearance_;                     // from the walls at the vertex of a foot
   mutable std::vector<std::uint32_t> near_;  // scratch
 };
 

@@ -109,7 +109,7 @@ std::vector<std::pair<double, double>> sorted_positions(const Mesh& mesh) {
 std::size_t count_duplicate_nodes(const Mesh& mesh, double length_tolerance) {
   double largest = 0;
   for (const double v : mesh.xy) largest = std::max(largest, std::abs(v));
-  const double tolerance = std::max(length_tolerance, kDuplicateNodeUlps * std::numeric_limits<double>::epsilon() * largest);
+  const double tolerance = duplicate_node_tolerance(length_tolerance, largest);
   const std::vector<std::pair<double, double>> pos = sorted_positions(mesh);
   // Runs of one x (the columns of a quadtree mesh are thousands of nodes long): in its own run
   // a node's nearest later node is the next one; later runs within the tolerance in x are
@@ -127,8 +127,10 @@ std::size_t count_duplicate_nodes(const Mesh& mesh, double length_tolerance) {
     for (std::size_t run = run_end[i]; !close && run < pos.size() && pos[run].first - x <= tolerance; run = run_end[run]) {
       const auto first = pos.begin() + static_cast<std::ptrdiff_t>(run);
       const auto last = pos.begin() + static_cast<std::ptrdiff_t>(run_end[run]);
-      const auto at = std::lower_bound(first, last, std::make_pair(pos[run].first, y - tolerance));
-      close = at != last && at->second <= y + tolerance;
+      // The first node of the run not more than the tolerance below y, by the difference (exact
+      // between near doubles), as meshcheck.py measures: y - tolerance would round.
+      const auto at = std::partition_point(first, last, [&](const auto& p) { return y - p.second > tolerance; });
+      close = at != last && at->second - y <= tolerance;
     }
     duplicates += close;
   }

@@ -318,6 +318,25 @@ TEST(MeshCheck, ANodeOneUlpToTheSideIsADuplicateToo) {
   EXPECT_EQ(r.duplicate_nodes, 1u);
 }
 
+// Two nodes one ulp apart in x and two in y, at about 1e5, where the duplicate tolerance (an
+// epsilon of the largest coordinate) is 1.5 ulps: apart, as meshcheck.py measures the
+// differences (y - tolerance rounds to the other node's y, which a search for the y's above
+// that bound took for a duplicate).
+TEST(MeshCheck, NodesApartByMoreThanTheToleranceInYAreNoDuplicatesWhateverTheRounding) {
+  const double x = 99999.476624507937, y = 99999.430412896923;
+  const double ulp = std::nextafter(x, 2 * x) - x;
+  const double other_x = std::nextafter(x, 2 * x), other_y = std::nextafter(std::nextafter(y, 0.0), 0.0);
+  const double tolerance = kDuplicateNodeUlps * std::numeric_limits<double>::epsilon() * (x + 1);
+  ASSERT_EQ(y - other_y, 2 * ulp);
+  ASSERT_GT(y - other_y, tolerance);
+  ASSERT_EQ(y - tolerance, other_y);  // the rounding the search must not rely on
+  MeshBuilder b;
+  b.cell({{x - 1, y - 1}, {x, y}, {x - 1, y}});
+  b.cell({{other_x, other_y}, {x + 1, y - 1}, {x + 1, y}});
+  const MeshCheckReport r = check_mesh(b.mesh());
+  EXPECT_EQ(r.duplicate_nodes, 0u) << r.problems();
+}
+
 // With a length tolerance (check_fitted_mesh passes the domain's), a node that close to the
 // inside of a boundary edge hangs and two nodes that close are duplicates; without one, only
 // exact coincidence counts.

@@ -139,16 +139,16 @@ Point2 onto_piece(const Boundary& b, std::uint32_t ia, std::uint32_t ib, const P
 }
 
 // Tries node n at p (onto its piece if it slides): kept, with its cells' new qualities, when it
-// improves them (see improves); otherwise n goes back to `old`.
+// improves them (see improves) and, sliding, may go there; otherwise n goes back to `old`.
+// may_slide_to (a query of the walls near p) is asked of improving moves only: most trials
+// are not, and it cost more than the qualities (60 % of a 2000-vertex star's run at -s 2).
 bool try_position(Mesh& mesh, SmoothingState& st, const Boundary& boundary, const NodeMotion& motion,
                   const SlideCheck& may_slide_to, std::uint32_t n, Point2 p, const Point2& old, double before) {
-  if (motion.kind == NodeMotion::Kind::Sliding) {
-    p = onto_piece(boundary, motion.a, motion.b, p);
-    if (may_slide_to && !may_slide_to(p, motion)) return false;
-  }
+  const bool sliding = motion.kind == NodeMotion::Kind::Sliding;
+  if (sliding) p = onto_piece(boundary, motion.a, motion.b, p);
   mesh.xy[2 * n] = p.x;
   mesh.xy[2 * n + 1] = p.y;
-  if (improves(mesh, st, n, before)) {
+  if (improves(mesh, st, n, before) && (!sliding || !may_slide_to || may_slide_to(p, motion))) {
     for (std::uint32_t i = st.nc.offset[n]; i < st.nc.offset[n + 1]; ++i)
       st.quality[st.nc.cell[i]] = st.trial[i - st.nc.offset[n]];
     return true;

@@ -90,6 +90,9 @@ class SegmentTree {
 
   static Point_3 lift(const Point_2& p) { return Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), 0); }
   void build_tree() {
+    boxes_.clear();
+    boxes_.reserve(segments_.size());
+    for (const Segment_3& s : segments_) boxes_.push_back(s.bbox());
     tree_ = std::make_unique<Tree>(segments_.begin(), segments_.end());
     tree_->build();
   }
@@ -97,15 +100,18 @@ class SegmentTree {
   // Box overlap tests only: on the segments' double coordinates they are exact comparisons,
   // whatever the kernel (CGAL's listing traversal would test each segment against the query
   // with the kernel's filtered constructions).
+  // The segments' boxes are made once (a segment's box from its kernel's points converts each
+  // coordinate to an interval: that was most of a query's time).
   struct BoxLister {
     const CGAL::Bbox_3& query;
     const std::vector<Segment_3>& segments;
+    const std::vector<CGAL::Bbox_3>& boxes;
     const std::vector<std::uint32_t>& segment_id;
     std::vector<std::uint32_t>& out;
     constexpr bool go_further() const { return true; }
     void intersection(const CGAL::Bbox_3&, const Primitive& p) {
-      if (CGAL::do_overlap(query, p.datum().bbox()))
-        out.push_back(segment_id[static_cast<std::size_t>(p.id() - segments.begin())]);
+      const auto k = static_cast<std::size_t>(p.id() - segments.begin());
+      if (CGAL::do_overlap(query, boxes[k])) out.push_back(segment_id[k]);
     }
     template <class Node>
     bool do_intersect(const CGAL::Bbox_3&, const Node& node) const {
@@ -113,11 +119,12 @@ class SegmentTree {
     }
   };
   void collect(const CGAL::Bbox_3& query, std::vector<std::uint32_t>& out) const {
-    BoxLister lister{query, segments_, segment_id_, out};
+    BoxLister lister{query, segments_, boxes_, segment_id_, out};
     tree_->traversal(query, lister);
   }
 
   std::vector<Segment_3> segments_;
+  std::vector<CGAL::Bbox_3> boxes_;        // per tree segment: its box
   std::vector<std::uint32_t> segment_id_;  // per tree segment: its index in the caller's numbering
   std::unique_ptr<Tree> tree_;
 };

@@ -70,10 +70,7 @@ CellFault cell_fault(const double* xy, const std::uint32_t* nodes, std::size_t k
 std::vector<std::pair<double, double>> sorted_positions(const Mesh& mesh) {
   const std::size_t n = mesh.num_nodes();
   std::vector<std::pair<double, double>> sorted(n);
-  if (n < 2) {
-    if (n == 1) sorted[0] = {mesh.xy[0], mesh.xy[1]};
-    return sorted;
-  }
+  if (n == 0) return sorted;
   const double* xy = mesh.xy.data();
   const auto [xmin, xmax] = [&] {
     double lo = xy[0], hi = lo;

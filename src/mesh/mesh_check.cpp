@@ -72,11 +72,11 @@ std::vector<std::pair<double, double>> sorted_positions(const Mesh& mesh) {
   std::vector<std::pair<double, double>> sorted(n);
   if (n == 0) return sorted;
   const double* xy = mesh.xy.data();
-  const auto [xmin, xmax] = [&] {
-    double lo = xy[0], hi = lo;
-    for (std::size_t i = 0; i < n; ++i) lo = std::min(lo, xy[2 * i]), hi = std::max(hi, xy[2 * i]);
-    return std::make_pair(lo, hi);
-  }();
+  double xmin = xy[0], xmax = xmin;
+  for (std::size_t i = 0; i < n; ++i) {
+    xmin = std::min(xmin, xy[2 * i]);
+    xmax = std::max(xmax, xy[2 * i]);
+  }
   const std::size_t buckets = n / 8 + 1;
   const double scale = xmax > xmin ? static_cast<double>(buckets) / (xmax - xmin) : 0.0;
   auto bucket_of = [&](double x) {
@@ -119,7 +119,7 @@ std::size_t count_duplicate_nodes(const Mesh& mesh, double length_tolerance) {
 #pragma omp parallel for schedule(static) reduction(+ : duplicates) if (count >= kMinParallelItems)
   for (std::int64_t k = 0; k < count; ++k) {
     const auto i = static_cast<std::size_t>(k);
-    const auto [x, y] = pos[i];
+    const double x = pos[i].first, y = pos[i].second;  // not a structured binding: the lambda below reads y
     bool close = i + 1 < run_end[i] && pos[i + 1].second - y <= tolerance;
     for (std::size_t run = run_end[i]; !close && run < pos.size() && pos[run].first - x <= tolerance; run = run_end[run]) {
       const auto first = pos.begin() + static_cast<std::ptrdiff_t>(run);

@@ -16,6 +16,8 @@ constexpr double kHalf = 0.5;
 // Constructed boundary points keep this many ulps of the largest coordinate, and twice the
 // mesh checker's length tolerance, away from every other wall (Walls::clear_of_other_walls).
 constexpr double kWallClearanceUlps = 8;
+// No vertex whose own walls get the foot clearance.
+constexpr std::uint32_t kNoVertex = std::numeric_limits<std::uint32_t>::max();
 
 std::uint32_t farthest_from(const Boundary& b, std::uint32_t v, std::uint32_t first, std::uint32_t last) {
   std::uint32_t best = v;
@@ -109,17 +111,14 @@ const std::vector<std::uint32_t>& Walls::segments_near(const Point2& p, double r
 }
 
 bool Walls::clear_of_other_walls(const Point2& p, std::uint32_t c) const {
-  const Boundary& b = g_.boundary();
-  for (const std::uint32_t s : segments_near(p, clearance_))
-    if (chords_.chord[s] != c && distance_to_segment(p, b.points[s], b.points[b.next[s]]) <= clearance_) return false;
-  return true;
+  return clear_of_other_walls(p, c, kNoVertex);
 }
 
 bool Walls::clear_of_other_walls(const Point2& p, std::uint32_t c, std::uint32_t v) const {
   const Boundary& b = g_.boundary();
   for (const std::uint32_t s : segments_near(p, clearance_)) {
     if (chords_.chord[s] == c) continue;
-    const bool at_v = b.first_copy[s] == b.first_copy[v] || b.first_copy[b.next[s]] == b.first_copy[v];
+    const bool at_v = v != kNoVertex && (b.first_copy[s] == b.first_copy[v] || b.first_copy[b.next[s]] == b.first_copy[v]);
     if (distance_to_segment(p, b.points[s], b.points[b.next[s]]) <= (at_v ? foot_clearance_ : clearance_)) return false;
   }
   return true;

@@ -23,14 +23,14 @@ constexpr double kMaxAreaTolerance = 1e-3;
 // Cells thinner than this many length tolerances are not judged by their centroid.
 constexpr double kUnjudgedThickness = 4;
 
-// Twice the cell's area over its longest edge: its height, for a triangle.
-double cell_thickness(const Mesh& m, std::size_t c) {
+// Twice the cell's area (`area`, signed) over its longest edge: its height, for a triangle.
+double cell_thickness(const Mesh& m, std::size_t c, double area) {
   const std::uint32_t* n = m.cell_begin(c);
   const std::size_t k = m.cell_size(c);
   double longest = 0;
   for (std::size_t prev = k - 1, i = 0; i < k; prev = i++)
     longest = std::max(longest, std::hypot(m.xy[2 * n[i]] - m.xy[2 * n[prev]], m.xy[2 * n[i] + 1] - m.xy[2 * n[prev] + 1]));
-  return longest > 0 ? 2 * std::abs(cell_signed_area(m, c)) / longest : 0;
+  return longest > 0 ? 2 * std::abs(area) / longest : 0;
 }
 
 // The loops the edges form (union-find over their nodes): visit(node, degree, stands_for_loop)
@@ -323,7 +323,8 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
   const double node_tolerance = length_tolerance(b);
   std::vector<double> region_area(b.regions.size(), 0.0);
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
-    region_area[mesh.cell_region[c]] += cell_signed_area(mesh, c);
+    const double area = cell_signed_area(mesh, c);
+    region_area[mesh.cell_region[c]] += area;
     // Only cells at the boundary or an interface can lie outside their region: with the
     // outlines closed, on the polyline and one loop per input loop, and the areas right, a cell
     // away from them that lay outside would bring edges of its own around the region, and one
@@ -334,7 +335,7 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
     const std::size_t k = mesh.cell_size(c);
     bool at_boundary = false;
     for (std::size_t i = 0; i < k && !at_boundary; ++i) at_boundary = on_boundary[mesh.cell_begin(c)[i]];
-    if (!at_boundary || cell_thickness(mesh, c) <= kUnjudgedThickness * node_tolerance) continue;
+    if (!at_boundary || cell_thickness(mesh, c, area) <= kUnjudgedThickness * node_tolerance) continue;
     const Point2 centroid = cell_centroid(mesh, c);
     if (g.on_boundary(centroid) || g.region_at(centroid) != static_cast<std::int32_t>(mesh.cell_region[c])) ++r.cells_outside;
   }

@@ -3,7 +3,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -34,69 +33,33 @@ double cell_thickness(const Mesh& m, std::size_t c, double area) {
 }
 
 // The loops the edges form (union-find over their nodes): visit(node, degree, stands_for_loop)
-// for every node with an edge, where exactly one node of each connected set of edges stands
-// for it.
+// for every node with an edge, in the order of the nodes, where exactly one node of each
+// connected set of edges stands for it. The work follows the edges, not the mesh: their nodes
+// are numbered apart (a search of the sorted list).
 template <class Visit>
-void visit_edge_loops(std::size_t num_nodes, const std::vector<std::array<std::uint32_t, 2>>& edges, Visit visit) {
-  std::vector<std::uint32_t> degree(num_nodes, 0);
-  DisjointSets sets(num_nodes);
+void visit_edge_loops(const std::vector<std::array<std::uint32_t, 2>>& edges, Visit visit) {
+  std::vector<std::uint32_t> nodes;
+  nodes.reserve(2 * edges.size());
+  for (const auto& e : edges) nodes.insert(nodes.end(), e.begin(), e.end());
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  auto index_of = [&](std::uint32_t n) {
+    return static_cast<std::uint32_t>(std::lower_bound(nodes.begin(), nodes.end(), n) - nodes.begin());
+  };
+  std::vector<std::uint32_t> degree(nodes.size(), 0);
+  DisjointSets sets(nodes.size());
   for (const auto& [a, c] : edges) {
-    ++degree[a];
-    ++degree[c];
-    sets.unite(a, c);
+    const std::uint32_t i = index_of(a), j = index_of(c);
+    ++degree[i];
+    ++degree[j];
+    sets.unite(i, j);
   }
-  for (std::uint32_t n = 0; n < num_nodes; ++n)
-    if (degree[n] != 0) visit(n, degree[n], sets.find(n) == n);
+  for (std::uint32_t i = 0; i < nodes.size(); ++i) visit(nodes[i], degree[i], sets.find(i) == i);
 }
 
-// A few points, looked up by position in an open-addressing table (a node's lookup is a hash
-// and a probe or two, where a search of the sorted points took a branch per halving).
-class PointTable {
- public:
-  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
-
-  explicit PointTable(const std::vector<std::pair<double, double>>& points) : points_(points) {
-    while (slot_.size() < 2 * points.size() + 2) slot_.resize(2 * slot_.size(), npos);
-    mask_ = slot_.size() - 1;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      std::size_t s = hash(points[i].first, points[i].second);
-      while (slot_[s] != npos) s = (s + 1) & mask_;
-      slot_[s] = i;
-    }
-  }
-
-  // The index of the point at (x, y) (equal as doubles: 0 and -0 are one), or npos.
-  std::size_t find(double x, double y) const {
-    for (std::size_t s = hash(x, y);; s = (s + 1) & mask_) {
-      const std::size_t i = slot_[s];
-      if (i == npos || (points_[i].first == x && points_[i].second == y)) return i;
-    }
-  }
-
- private:
-  std::size_t hash(double x, double y) const {
-    auto bits = [](double v) {
-      v += 0.0;  // -0 becomes 0, which compares equal to it
-      std::uint64_t u;
-      std::memcpy(&u, &v, sizeof u);
-      return u;
-    };
-    auto mix = [](std::uint64_t h) {  // splitmix64's finalizer: every bit moves every bit
-      h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
-      h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
-      return h ^ (h >> 31);
-    };
-    return static_cast<std::size_t>(mix(bits(x) ^ mix(bits(y)))) & mask_;
-  }
-
-  const std::vector<std::pair<double, double>>& points_;
-  std::vector<std::size_t> slot_ = std::vector<std::size_t>(4, npos);
-  std::size_t mask_ = 3;
-};
-
 // Loops formed by the boundary edges, and the nodes that do not have exactly two of them.
-void boundary_loops(const Mesh& m, const std::vector<std::array<std::uint32_t, 2>>& edges, MeshCheckReport& r) {
-  visit_edge_loops(m.num_nodes(), edges, [&](std::uint32_t, std::uint32_t degree, bool stands_for_loop) {
+void boundary_loops(const std::vector<std::array<std::uint32_t, 2>>& edges, MeshCheckReport& r) {
+  visit_edge_loops(edges, [&](std::uint32_t, std::uint32_t degree, bool stands_for_loop) {
     if (degree != 2) ++r.open_boundary_nodes;
     if (stands_for_loop) ++r.boundary_loops;
   });
@@ -225,7 +188,7 @@ std::vector<char> misfit_outlines(const RegionSplitMesh& split, const std::vecto
                                   const Boundary& b) {
   std::vector<std::size_t> found(b.regions.size(), 0);
   std::vector<char> open(b.regions.size(), 0);
-  visit_edge_loops(split.node.size(), edges, [&](std::uint32_t n, std::uint32_t degree, bool stands_for_loop) {
+  visit_edge_loops(edges, [&](std::uint32_t n, std::uint32_t degree, bool stands_for_loop) {
     if (degree != 2) open[split.region[n]] = 1;
     if (stands_for_loop) ++found[split.region[n]];
   });
@@ -257,10 +220,11 @@ bool regions_match(const Mesh& mesh, const Boundary& b) {
 
 MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
   const Boundary& b = g.boundary();
-  std::vector<std::array<std::uint32_t, 2>> edges;
-  MeshCheckReport r = check_mesh(mesh, length_tolerance(b), edges);
+  MeshFindings findings;
+  MeshCheckReport r = check_mesh(mesh, length_tolerance(b), findings);
+  const std::vector<std::array<std::uint32_t, 2>>& edges = findings.boundary;
   r.input_loops = domain_outlines(b);
-  boundary_loops(mesh, edges, r);
+  boundary_loops(edges, r);
   if (!regions_match(mesh, b)) {
     // Regions that are not the domain's cannot be checked one by one: the mesh is refused.
     r.misfit_regions = std::max<std::size_t>(b.regions.size(), 1);
@@ -305,20 +269,15 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
     if (off) ++r.nodes_off_boundary;
   }
 
-  // Every feature vertex must be a node, exactly: each node is looked up among the few features
-  // (no sort of the whole mesh's nodes).
+  // Every feature vertex (each position once) must be a node, exactly: a search of the sorted
+  // node positions.
   std::vector<std::pair<double, double>> features;
   for (std::size_t v = 0; v < b.points.size(); ++v)
     if (b.is_feature[v]) features.emplace_back(b.points[v].x, b.points[v].y);
   std::sort(features.begin(), features.end());
   features.erase(std::unique(features.begin(), features.end()), features.end());
-  const PointTable feature_table(features);
-  std::vector<char> found(features.size(), 0);
-  for (std::size_t n = 0; n < mesh.num_nodes(); ++n) {
-    const std::size_t at = feature_table.find(mesh.xy[2 * n], mesh.xy[2 * n + 1]);
-    if (at != PointTable::npos) found[at] = 1;
-  }
-  r.missing_features = static_cast<std::size_t>(std::count(found.begin(), found.end(), 0));
+  for (const auto& f : features)
+    r.missing_features += !std::binary_search(findings.positions.begin(), findings.positions.end(), f);
 
   const double node_tolerance = length_tolerance(b);
   std::vector<double> region_area(b.regions.size(), 0.0);

@@ -56,44 +56,51 @@ CellFault cell_fault(const double* xy, const std::uint32_t* nodes, std::size_t k
     in_x = out_x, in_y = out_y, in2 = out2;
   }
   const double area = polygon_signed_area(xy, nodes, k);
-  if (std::abs(area) <= 1e-12 * longest2 || flat_corner) return CellFault::Degenerate;
+  if (!std::isfinite(area) || std::abs(area) <= 1e-12 * longest2 || flat_corner) return CellFault::Degenerate;
   if (area <= 0) return CellFault::Inverted;
   return k > 3 && reflex_corner ? CellFault::Nonconvex : CellFault::None;
 }
 
-// The nodes' positions sorted by x, then y: bucketed by x first (a counting sort; the bucket of
-// x is monotone in x), then each bucket sorted on its own, the buckets on the threads. The
-// result is std::sort's: equal points are the same values. A quadtree mesh's nodes stand in
-// columns of one x, so a bucket is about one column, which fits the cache, and comes sorted
-// where the nodes are numbered in Morton order (in a column of one x, that is the order of y):
-// the counting sort keeps the nodes' order.
+// The positions of the nodes with finite coordinates (a node with others is in a degenerate
+// cell), sorted by x, then y: bucketed by x first (a counting sort; the bucket of x is monotone
+// in x), then each bucket sorted on its own, the buckets on the threads. The result is
+// std::sort's: equal points are the same values. A quadtree mesh's nodes stand in columns of one
+// x, so a bucket is about one column, which fits the cache, and comes sorted where the nodes are
+// numbered in Morton order (in a column of one x, that is the order of y): the counting sort
+// keeps the nodes' order.
 std::vector<std::pair<double, double>> sorted_positions(const Mesh& mesh) {
   const std::size_t n = mesh.num_nodes();
-  std::vector<std::pair<double, double>> sorted(n);
-  if (n == 0) return sorted;
   const double* xy = mesh.xy.data();
-  double xmin = xy[0], xmax = xmin;
+  auto finite = [xy](std::size_t i) { return std::isfinite(xy[2 * i]) && std::isfinite(xy[2 * i + 1]); };
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin;
+  std::size_t count = 0;
   for (std::size_t i = 0; i < n; ++i) {
+    if (!finite(i)) continue;
     xmin = std::min(xmin, xy[2 * i]);
     xmax = std::max(xmax, xy[2 * i]);
+    ++count;
   }
-  const std::size_t buckets = n / 8 + 1;
+  std::vector<std::pair<double, double>> sorted(count);
+  if (count == 0) return sorted;
+  const std::size_t buckets = count / 8 + 1;
   const double scale = xmax > xmin ? static_cast<double>(buckets) / (xmax - xmin) : 0.0;
   auto bucket_of = [&](double x) {
     const double t = (x - xmin) * scale;
-    return t >= 1.0 ? std::min(buckets - 1, static_cast<std::size_t>(t)) : std::size_t{0};  // NaN too: 0
+    return t >= 1.0 ? std::min(buckets - 1, static_cast<std::size_t>(t)) : std::size_t{0};
   };
   // Counted into end[b] and summed, end[b] is where bucket b ends; nodes are put at --end[b],
   // last node first, which keeps their order and leaves end[b] where bucket b begins.
   std::vector<std::uint32_t> end(buckets + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) ++end[bucket_of(xy[2 * i])];
+  for (std::size_t i = 0; i < n; ++i)
+    if (finite(i)) ++end[bucket_of(xy[2 * i])];
   for (std::size_t b = 1; b <= buckets; ++b) end[b] += end[b - 1];
-  for (std::size_t i = n; i-- > 0;) sorted[--end[bucket_of(xy[2 * i])]] = {xy[2 * i], xy[2 * i + 1]};
-  end[buckets] = static_cast<std::uint32_t>(n);
+  for (std::size_t i = n; i-- > 0;)
+    if (finite(i)) sorted[--end[bucket_of(xy[2 * i])]] = {xy[2 * i], xy[2 * i + 1]};
+  end[buckets] = static_cast<std::uint32_t>(count);
   const std::vector<std::uint32_t>& start = end;
-  const auto count = static_cast<std::int64_t>(buckets);
-#pragma omp parallel for schedule(dynamic, 256) if (count * 8 >= kMinParallelItems)
-  for (std::int64_t b = 0; b < count; ++b) {
+  const auto bucket_count = static_cast<std::int64_t>(buckets);
+#pragma omp parallel for schedule(dynamic, 256) if (bucket_count * 8 >= kMinParallelItems)
+  for (std::int64_t b = 0; b < bucket_count; ++b) {
     const auto first = sorted.begin() + start[b];
     const auto last = sorted.begin() + start[b + 1];
     if (!std::is_sorted(first, last)) std::sort(first, last);
@@ -101,35 +108,37 @@ std::vector<std::pair<double, double>> sorted_positions(const Mesh& mesh) {
   return sorted;
 }
 
-// Nodes at the same position or within the tolerance (at least kDuplicateNodeUlps ulps of the
-// largest coordinate) of another node (counted once each but the first of a cluster).
-std::size_t count_duplicate_nodes(const Mesh& mesh, double length_tolerance) {
+// Sorted positions within the tolerance (at least kDuplicateNodeUlps ulps of the largest
+// coordinate) of another (counted once each but the first of a cluster).
+std::size_t count_duplicates(const std::vector<std::pair<double, double>>& pos, double length_tolerance) {
   double largest = 0;
-  for (const double v : mesh.xy) largest = std::max(largest, std::abs(v));
+  for (const auto& [x, y] : pos) largest = std::max({largest, std::abs(x), std::abs(y)});
   const double tolerance = duplicate_node_tolerance(length_tolerance, largest);
-  const std::vector<std::pair<double, double>> pos = sorted_positions(mesh);
   // Runs of one x (the columns of a quadtree mesh are thousands of nodes long): in its own run
-  // a node's nearest later node is the next one; later runs within the tolerance in x are
+  // a point's nearest later point is the next one; later runs within the tolerance in x are
   // searched for a y within it.
-  std::vector<std::uint32_t> run_end(pos.size());
-  for (std::size_t i = pos.size(); i-- > 0;)
-    run_end[i] = i + 1 < pos.size() && pos[i + 1].first == pos[i].first ? run_end[i + 1] : static_cast<std::uint32_t>(i + 1);
+  std::vector<std::uint32_t> run_start;
+  for (std::size_t i = 0; i < pos.size(); ++i)
+    if (i == 0 || pos[i].first != pos[i - 1].first) run_start.push_back(static_cast<std::uint32_t>(i));
+  run_start.push_back(static_cast<std::uint32_t>(pos.size()));
+  const auto runs = static_cast<std::int64_t>(run_start.size() - 1);
   std::size_t duplicates = 0;
-  const auto count = static_cast<std::int64_t>(pos.size());
-#pragma omp parallel for schedule(static) reduction(+ : duplicates) if (count >= kMinParallelItems)
-  for (std::int64_t k = 0; k < count; ++k) {
-    const auto i = static_cast<std::size_t>(k);
-    const double x = pos[i].first, y = pos[i].second;  // not a structured binding: the lambda below reads y
-    bool close = i + 1 < run_end[i] && pos[i + 1].second - y <= tolerance;
-    for (std::size_t run = run_end[i]; !close && run < pos.size() && pos[run].first - x <= tolerance; run = run_end[run]) {
-      const auto first = pos.begin() + static_cast<std::ptrdiff_t>(run);
-      const auto last = pos.begin() + static_cast<std::ptrdiff_t>(run_end[run]);
-      // The first node of the run not more than the tolerance below y, by the difference (exact
-      // between near doubles), as meshcheck.py measures: y - tolerance would round.
-      const auto at = std::partition_point(first, last, [&](const auto& p) { return y - p.second > tolerance; });
-      close = at != last && at->second - y <= tolerance;
+#pragma omp parallel for schedule(dynamic, 16) reduction(+ : duplicates) if (pos.size() >= kMinParallelItems)
+  for (std::int64_t r = 0; r < runs; ++r) {
+    const std::size_t end = run_start[r + 1];
+    for (std::size_t i = run_start[r]; i < end; ++i) {
+      const double x = pos[i].first, y = pos[i].second;  // not a structured binding: the lambda below reads y
+      bool close = i + 1 < end && pos[i + 1].second - y <= tolerance;
+      for (auto later = static_cast<std::size_t>(r) + 1; !close && later < run_start.size() - 1 && pos[run_start[later]].first - x <= tolerance; ++later) {
+        const auto first = pos.begin() + run_start[later];
+        const auto last = pos.begin() + run_start[later + 1];
+        // The first point of the run not more than the tolerance below y, by the difference
+        // (exact between near doubles), as meshcheck.py measures: y - tolerance would round.
+        const auto at = std::partition_point(first, last, [&](const auto& p) { return y - p.second > tolerance; });
+        close = at != last && at->second - y <= tolerance;
+      }
+      duplicates += close;
     }
-    duplicates += close;
   }
   return duplicates;
 }
@@ -272,11 +281,11 @@ std::string MeshCheckReport::problems() const {
 }
 
 MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance) {
-  std::vector<std::array<std::uint32_t, 2>> boundary;
-  return check_mesh(mesh, length_tolerance, boundary);
+  MeshFindings findings;
+  return check_mesh(mesh, length_tolerance, findings);
 }
 
-MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, std::vector<std::array<std::uint32_t, 2>>& boundary) {
+MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, MeshFindings& findings) {
   MeshCheckReport r;
   std::size_t degenerate = 0, inverted = 0, nonconvex = 0;
   const auto cells = static_cast<std::int64_t>(mesh.num_cells());
@@ -299,11 +308,12 @@ MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, std::vecto
 
   MeshEdges edges = mesh_edges(mesh);
   r.bad_edges = edges.bad;
-  boundary = std::move(edges.boundary);
-  r.boundary_edges = boundary.size();
-  r.hanging_nodes = count_hanging_nodes(mesh, boundary, length_tolerance);
+  findings.boundary = std::move(edges.boundary);
+  r.boundary_edges = findings.boundary.size();
+  r.hanging_nodes = count_hanging_nodes(mesh, findings.boundary, length_tolerance);
 
-  r.duplicate_nodes = count_duplicate_nodes(mesh, length_tolerance);
+  findings.positions = sorted_positions(mesh);
+  r.duplicate_nodes = count_duplicates(findings.positions, length_tolerance);
   return r;
 }
 

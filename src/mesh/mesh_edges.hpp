@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "mixquad/mesh.hpp"
@@ -30,7 +31,11 @@ struct SharedEdge {
 // in the same linear time.
 std::vector<SharedEdge> shared_edges(const Mesh& mesh, const std::vector<char>* keep = nullptr);
 
-// check_mesh, handing out the boundary edges it found too (check_fitted_mesh goes on with them).
-MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, std::vector<std::array<std::uint32_t, 2>>& boundary);
+// What check_mesh finds on its way that check_fitted_mesh goes on with.
+struct MeshFindings {
+  std::vector<std::array<std::uint32_t, 2>> boundary;  // the edges of one cell, in its direction
+  std::vector<std::pair<double, double>> positions;     // the nodes' (finite) positions, sorted
+};
+MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, MeshFindings& findings);
 
 }  // namespace mixquad

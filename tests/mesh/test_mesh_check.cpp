@@ -204,6 +204,20 @@ TEST(MeshCheck, ATriangleOfCollinearNodesIsDegenerate) {
   EXPECT_EQ(f.hanging_nodes, 1u);
 }
 
+TEST(MeshCheck, ANodeWithoutFiniteCoordinatesMakesItsCellsDegenerate) {
+  // NaN and infinite coordinates compare false with everything: no orientation or area test
+  // can fire on them, and a sort of the positions must not see them.
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    MeshBuilder b;
+    b.grid({0, 1, 2}, {0, 1});
+    move_node(b.mesh(), {2, 1}, {bad, 1});
+    const MeshCheckReport r = check_mesh(b.mesh());
+    EXPECT_EQ(r.degenerate, 1u) << bad;
+    EXPECT_EQ(r.duplicate_nodes, 0u) << bad << ": the finite nodes are no duplicates";
+    EXPECT_FALSE(r.valid()) << bad;
+  }
+}
+
 TEST(MeshCheck, AQuadWithAStraightCornerIsDegenerate) {
   // Three consecutive collinear nodes: a triangle with a node in its edge, not a quad.
   MeshBuilder flat;

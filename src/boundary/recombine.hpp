@@ -20,18 +20,28 @@ struct PolygonList {
 // Whether the edge between two nodes must stay (it lies on a constraint); empty: none must.
 using KeptEdge = std::function<bool(std::uint32_t a, std::uint32_t b)>;
 
-// Node i of the triangles is at xy[2i], xy[2i+1]. A pair is merged when the quad's worst
-// corner scaled Jacobian (sine of the corner angle) is at least min_jacobian, both lie in
-// the same part (part[t] per triangle; all in part 0 when part is empty) and their shared edge
-// need not stay; each triangle joins at most one quad. Appends quads and the remaining
-// triangles to out.
+// How triangles pair into quads.
+struct RecombineRules {
+  // A quad's worst corner scaled Jacobian (sine of the corner angle) must reach this; a quad
+  // that takes in a sliver (a corner under 15 degrees) needs only the mixed mode's floor.
+  double min_quad_jacobian;
+  // After the greedy pairing (best quads first), pair the triangles left over through
+  // augmenting paths: more quads, some worse than the greedy's (the all-quad mode, whose split
+  // keeps every quad corner, is better off with the greedy's alone).
+  bool augment;
+};
+
+// Node i of the triangles is at xy[2i], xy[2i+1]. A pair is merged when the quad meets the
+// rules, both lie in the same part (part[t] per triangle; all in part 0 when part is empty) and
+// their shared edge need not stay; each triangle joins at most one quad. Appends quads and the
+// remaining triangles to out, in the order of the triangles (a quad at its first).
 void recombine_triangles(const std::vector<double>& xy, const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                         const std::vector<std::uint32_t>& part, double min_jacobian, PolygonList& out,
+                         const std::vector<std::uint32_t>& part, const RecombineRules& rules, PolygonList& out,
                          const KeptEdge& kept = {});
 
 // Replaces the band's triangles (cells with kNoLeaf) by quads where pairs recombine well,
 // never across an interface (two triangles of different regions) nor a kept edge. Returns the
 // number of quads made.
-std::size_t recombine_band(Mesh& mesh, double min_quad_jacobian, const KeptEdge& kept = {});
+std::size_t recombine_band(Mesh& mesh, const RecombineRules& rules, const KeptEdge& kept = {});
 
 }  // namespace mixquad

@@ -64,6 +64,72 @@ LeafSides leaf_sides(const Quadtree& tree) {
   return sides;
 }
 
+// The leaf of the same level as leaf i across its edge e, when that edge is not split (then the
+// two leaves share it whole), or -1.
+std::int64_t same_level_neighbour(const Quadtree& tree, const LeafSides& sides, std::size_t i, int e) {
+  if (sides.split[i] >> e & 1) return -1;
+  EdgeProbe p[2];
+  edge_probes(tree.leaves[i], e, p);
+  const std::int64_t j = tree.find_leaf_near(i, p[0].x, p[0].y);
+  return j >= 0 && tree.leaves[j].level == tree.leaves[i].level ? j : -1;
+}
+
+bool has_odd_split(const LeafSides& sides, std::size_t i) { return __builtin_popcount(sides.split[i]) % 2 == 1; }
+
+// Splits the edge e of leaf i and the same edge of its neighbour j.
+void split_shared_edge(LeafSides& sides, std::size_t i, int e, std::size_t j) {
+  sides.split[i] |= static_cast<std::uint8_t>(1u << e);
+  sides.split[j] |= static_cast<std::uint8_t>(1u << ((e + 2) % 4));
+}
+
+// Joins leaf s, of an odd number of split edges, to the nearest other such leaf through at most
+// kMaxJoinSteps leaves of its level (breadth first), splitting the edges along the way: each
+// leaf between gets two more split edges and stays even. Returns whether one was found.
+constexpr int kMaxJoinSteps = 4;
+bool join_to_nearest_odd_leaf(const Quadtree& tree, LeafSides& sides, std::size_t s, std::vector<std::array<std::int64_t, 4>>& steps) {
+  steps.assign(1, {static_cast<std::int64_t>(s), -1, -1, 0});  // leaf, step it came from, edge crossed, depth
+  for (std::size_t head = 0; head < steps.size(); ++head) {
+    const auto [leaf, from, crossed, depth] = steps[head];
+    if (depth == kMaxJoinSteps) continue;
+    for (int e = 0; e < 4; ++e) {
+      const std::int64_t j = same_level_neighbour(tree, sides, static_cast<std::size_t>(leaf), e);
+      if (j < 0 || std::any_of(steps.begin(), steps.end(), [j](const auto& step) { return step[0] == j; })) continue;
+      if (!has_odd_split(sides, static_cast<std::size_t>(j))) {
+        steps.push_back({j, static_cast<std::int64_t>(head), e, depth + 1});
+        continue;
+      }
+      split_shared_edge(sides, static_cast<std::size_t>(leaf), e, static_cast<std::size_t>(j));
+      for (std::int64_t k = static_cast<std::int64_t>(head); steps[k][1] >= 0; k = steps[k][1])
+        split_shared_edge(sides, static_cast<std::size_t>(steps[steps[k][1]][0]), static_cast<int>(steps[k][2]),
+                          static_cast<std::size_t>(steps[k][0]));
+      return true;
+    }
+  }
+  return false;
+}
+
+// Joins leaves with an odd number of split edges in pairs, splitting the edges between them. A
+// quadrant with an odd number of nodes on its boundary cannot be cut into quads alone (every
+// quad closes an even count), so each such leaf costs a triangle; two of them side by side, each
+// given one more midpoint, become quads only (a row of transition quadrants along a level
+// boundary, where every leaf faces the finer row with one split edge, loses all its triangles
+// but one at most). Neighbours first (greedy in Morton order), then the leaves left over through
+// a few leaves of their level. On one thread: the same pairs for any thread count.
+void pair_odd_leaves(const Quadtree& tree, LeafSides& sides) {
+  for (std::size_t i = 0; i < tree.size(); ++i) {
+    if (!has_odd_split(sides, i)) continue;
+    for (int e = 0; e < 4; ++e) {
+      const std::int64_t j = same_level_neighbour(tree, sides, i, e);
+      if (j < 0 || !has_odd_split(sides, static_cast<std::size_t>(j))) continue;
+      split_shared_edge(sides, i, e, static_cast<std::size_t>(j));
+      break;
+    }
+  }
+  std::vector<std::array<std::int64_t, 4>> steps;
+  for (std::size_t i = 0; i < tree.size(); ++i)
+    if (has_odd_split(sides, i)) join_to_nearest_odd_leaf(tree, sides, i, steps);
+}
+
 // The local nodes a leaf owns: those in its half-open square [x, x+s) x [y, y+s) (corner 0,
 // bottom midpoint 4, left midpoint 7, centre 8), in Morton order. Every lattice point of the
 // root grid lies in one leaf's half-open square, and that leaf uses the point if any leaf
@@ -187,7 +253,8 @@ void node_lattice_point(std::uint64_t key, std::uint32_t& x, std::uint32_t& y) {
 }
 
 ConformingMesh conform(const Quadtree& tree, TransitionStyle style) {
-  const LeafSides sides = leaf_sides(tree);
+  LeafSides sides = leaf_sides(tree);
+  if (style == TransitionStyle::QuadRich) pair_odd_leaves(tree, sides);
   const std::vector<std::uint8_t>& masks = sides.split;
   const PatternNodes patterns(style);
   const NodeNumbers numbers = number_nodes(tree, sides, patterns);

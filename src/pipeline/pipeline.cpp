@@ -63,8 +63,11 @@ class StageClock {
   std::chrono::steady_clock::time_point start_;
 };
 
-// Band triangle pairs become a quad only if every corner's scaled Jacobian reaches this.
-constexpr double kMinRecombinedQuadJacobian = 0.4;
+// How band triangles pair into quads: in the mixed mode, every quad within its floor (corners
+// within [30, 150] degrees) and as many as augmenting paths find; in the all-quad mode, whose
+// split keeps each quad's corners, the best pairs only, greedily (augmenting paths there took
+// 16 of the 603 matrix meshes out of the mode's target), down to 0.4, which smoothing raises.
+RecombineRules recombine_rules(bool all_quad) { return all_quad ? RecombineRules{0.4, false} : RecombineRules{0.5, true}; }
 
 // Smoothing searches around the nodes whose worst cell is below these (scaled Jacobians): in the
 // mixed mode, a little above the quality floors; in the all-quad mode, corners outside about
@@ -229,7 +232,7 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
     const int iterations = options.smooth ? options.smoothing_iterations : 0;
     smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations,
            kMixedSearchBelow, fitted.may_slide_to);
-    recombine_band(fitted.mesh, kMinRecombinedQuadJacobian, constraint_edges(fitted.mesh, geometry));
+    recombine_band(fitted.mesh, recombine_rules(options.all_quad), constraint_edges(fitted.mesh, geometry));
     smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations,
            kMixedSearchBelow, fitted.may_slide_to);
     clock.lap("smooth");

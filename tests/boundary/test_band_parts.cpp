@@ -49,7 +49,7 @@ TEST(ConstrainedTriangulation, ConstraintsSeparateRegions) {
 TEST(Recombine, TwoRightTrianglesBecomeASquare) {
   const std::vector<double> xy{0, 0, 1, 0, 1, 1, 0, 1};
   PolygonList out;
-  recombine_triangles(xy, {{0, 1, 2}, {0, 2, 3}}, {}, 0.4, out);
+  recombine_triangles(xy, {{0, 1, 2}, {0, 2, 3}}, {}, RecombineRules{0.4, false}, out);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out.offset[1], 4u);
   EXPECT_NEAR(worst_corner_sine(xy.data(), out.node.data(), 4), 1.0, 1e-12);
@@ -59,7 +59,7 @@ TEST(Recombine, NeverPairsTrianglesOfDifferentParts) {
   // The square's two halves lie in two regions: its diagonal is an interface.
   const std::vector<double> xy{0, 0, 1, 0, 1, 1, 0, 1};
   PolygonList out;
-  recombine_triangles(xy, {{0, 1, 2}, {0, 2, 3}}, {4, 7}, 0.4, out);
+  recombine_triangles(xy, {{0, 1, 2}, {0, 2, 3}}, {4, 7}, RecombineRules{0.4, false}, out);
   ASSERT_EQ(out.size(), 2u);
   EXPECT_EQ(out.part, (std::vector<std::uint32_t>{4, 7}));
 }
@@ -68,8 +68,27 @@ TEST(Recombine, RefusesANonConvexQuad) {
   // The union of these two triangles has a reflex corner at node 2.
   const std::vector<double> xy{0, 0, 2, 0, 1, 0.2, 1, 2};
   PolygonList out;
-  recombine_triangles(xy, {{0, 1, 2}, {0, 2, 3}}, {}, 0.1, out);
+  recombine_triangles(xy, {{0, 1, 2}, {0, 2, 3}}, {}, RecombineRules{0.1, false}, out);
   EXPECT_EQ(out.size(), 2u);
+}
+
+TEST(Recombine, AugmentingPathsPairTheTrianglesTheGreedyPairingLeaves) {
+  // A strip of four triangles: a unit square (b-d its diagonal) with a triangle on its left and
+  // right sides. The greedy pairing takes the square first and leaves both ends; the augmenting
+  // path end, square's halves, end pairs all four (quads with a 148-degree corner, SJ 0.53).
+  //   node:                  a     b     c     d       e          f
+  const std::vector<double> xy{0, 0, 1, 0, 1, 1, 0, 1, -0.8, 0.5, 1.8, 0.5};
+  const std::vector<std::array<std::uint32_t, 3>> strip{{4, 0, 3}, {0, 1, 3}, {1, 2, 3}, {1, 5, 2}};
+  PolygonList greedy;
+  recombine_triangles(xy, strip, {}, RecombineRules{0.4, false}, greedy);
+  EXPECT_EQ(greedy.size(), 3u) << "the square and two triangles";
+  PolygonList augmented;
+  recombine_triangles(xy, strip, {}, RecombineRules{0.4, true}, augmented);
+  ASSERT_EQ(augmented.size(), 2u);
+  for (std::size_t c = 0; c < 2; ++c) {
+    EXPECT_EQ(augmented.offset[c + 1] - augmented.offset[c], 4u);
+    EXPECT_GE(worst_corner_sine(xy.data(), augmented.node.data() + augmented.offset[c], 4), 0.4);
+  }
 }
 
 // A 6x6 grid of quads over [0,6]^2, interior nodes jittered; the bottom row's inner nodes

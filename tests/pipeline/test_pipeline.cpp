@@ -83,6 +83,48 @@ TEST(Pipeline, QuadRichTransitionsGiveMoreQuads) {
   }
 }
 
+// A leaf with an odd number of split edges needs one triangle; the quad-rich closure pairs such
+// leaves across the edges they share (splitting those too), so no two leaves of one level side
+// by side both keep a triangle, and no leaf keeps more than one.
+TEST(Pipeline, NoTwoNeighbouringLeavesOfOneLevelBothKeepATriangle) {
+  for (const std::string& f : all_inputs()) {
+    if (f.find("100k") != std::string::npos) continue;
+    SCOPED_TRACE(f);
+    Options options;
+    const Domain domain = Domain::from_file(f, options);
+    const Geometry& g = domain.geometry();
+    Quadtree t = make_root_grid(g);
+    refine(t, g, RefinementRules{0, 6});
+    balance(t, g);
+    const Mesh mesh = conform(t, TransitionStyle::QuadRich).mesh;
+    std::vector<std::uint32_t> triangles_of(t.size(), 0);
+    for (std::size_t c = 0; c < mesh.num_cells(); ++c)
+      if (mesh.cell_size(c) == 3) ++triangles_of[mesh.cell_leaf[c]];
+    std::size_t with_triangle = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (triangles_of[i] == 0) continue;
+      ++with_triangle;
+      EXPECT_EQ(triangles_of[i], 1u) << "leaf " << i;
+      for (int e = 0; e < 4; ++e) {
+        EdgeProbe p[2];
+        edge_probes(t.leaves[i], e, p);
+        const std::int64_t j = t.find_leaf_near(i, p[0].x, p[0].y);
+        if (j >= 0 && t.leaves[j].level == t.leaves[i].level)
+          EXPECT_EQ(triangles_of[j], 0u) << "leaves " << i << " and " << j << " side by side both keep a triangle";
+      }
+    }
+    // The leaves of an odd number of split edges before the pairing: those of three triangles
+    // in the reference closure (one split edge, or three). Where there are many, at most a
+    // quarter keep one (8-20 % on the corpus at -s 6; all of them before the pairing).
+    const Mesh reference = conform(t, TransitionStyle::Reference).mesh;
+    std::vector<std::uint32_t> reference_triangles(t.size(), 0);
+    for (std::size_t c = 0; c < reference.num_cells(); ++c)
+      if (reference.cell_size(c) == 3) ++reference_triangles[reference.cell_leaf[c]];
+    const auto odd = static_cast<std::size_t>(std::count(reference_triangles.begin(), reference_triangles.end(), 3u));
+    if (odd >= 40) EXPECT_LE(4 * with_triangle, odd) << with_triangle << " of " << odd << " odd leaves keep a triangle";
+  }
+}
+
 TEST(Pipeline, RejectsLevelsAboveTheMaximum) {
   Options options;
   const Domain domain = Domain::from_polylines(test::make_input({test::square(0, 0, 1)}), options);

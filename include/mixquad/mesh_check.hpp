@@ -108,6 +108,10 @@ struct QualityFloors {
 };
 // Every fitted mesh meets these (the guarantee matrix asserts them in both modes).
 constexpr QualityFloors kMixedFloors{15.0, 0.3, 30.0};
+// The mixed mode's target: every angle at least 20 degrees, quad corners within [30, 150]
+// (scaled Jacobian 0.5), half the input angle inside input angles under 40. The guarantee
+// matrix counts the meshes that meet it.
+constexpr QualityFloors kMixedTargetFloors{20.0, 0.5, 40.0};
 // The all-quad mode's target, corners within [40, 140] degrees: most meshes meet it (the
 // guarantee matrix counts them), not yet all.
 constexpr QualityFloors kAllQuadFloors{40.0, 0.6427876096865393, 40.0};

@@ -5,9 +5,10 @@
 // feature a node, nothing outside, the domain's area; and the quality floors
 // (check_quality_floors: kMixedFloors, quads' scaled Jacobian >= 0.3, angles >= 15 degrees except
 // in small input angles) with at least 30 % quads in every mesh; and with --all-quad, quads
-// only, within the same floors. It prints the quad share per input, and for --all-quad how many
-// meshes meet kAllQuadFloors (corners in [40, 140] degrees except in input angles under 40),
-// the all-quad mode's target.
+// only, within the same floors. It prints the quad share per input and how many meshes meet
+// the mode's target: kMixedTargetFloors (20 degrees, scaled Jacobian 0.5, except in input
+// angles under 40), kAllQuadFloors (corners in [40, 140] degrees, except in input angles under
+// 40).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -64,7 +65,7 @@ double check_every_level(const std::string& file, bool all_quad) {
     EXPECT_GT(q.min_jacobian, 0.0);
     const QualityFloorReport floors = check_quality_floors(r.mesh, domain, kMixedFloors);
     EXPECT_TRUE(floors.met()) << floors.problems();
-    if (all_quad) within_target += check_quality_floors(r.mesh, domain, kAllQuadFloors).met();
+    within_target += check_quality_floors(r.mesh, domain, all_quad ? kAllQuadFloors : kMixedTargetFloors).met();
     ++meshes;
     cells += r.mesh.num_cells();
     quads += q.quads;
@@ -72,7 +73,7 @@ double check_every_level(const std::string& file, bool all_quad) {
   }
   std::printf("%s%s: %zu cells, %.1f %% quads, worst mesh %.1f %%", file.c_str(), all_quad ? " (all-quad)" : "", cells,
               100.0 * quads / cells, 100.0 * worst_share);
-  if (all_quad) std::printf(", %zu of %zu meshes within kAllQuadFloors", within_target, meshes);
+  std::printf(", %zu of %zu meshes within %s", within_target, meshes, all_quad ? "kAllQuadFloors" : "kMixedTargetFloors");
   std::printf("\n");
   return worst_share;
 }

@@ -70,9 +70,11 @@ class StageClock {
 RecombineRules recombine_rules(bool all_quad) { return all_quad ? RecombineRules{0.4, false} : RecombineRules{0.5, true}; }
 
 // Smoothing searches around the nodes whose worst cell is below these (scaled Jacobians): in the
-// mixed mode, a little above the quality floors; in the all-quad mode, corners outside about
-// [50, 130] degrees.
+// mixed mode, a little above the quality floors before the band's triangles pair (a wider search
+// there moves them into fewer good pairs), and corners outside about [50, 130] degrees after;
+// the same in the all-quad mode.
 constexpr double kMixedSearchBelow = 0.55;
+constexpr double kMixedFinalSearchBelow = 0.75;
 constexpr double kAllQuadSearchBelow = 0.75;
 
 // Debug builds check each stage's promise as it hands over; release builds leave it to the
@@ -234,7 +236,7 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
            kMixedSearchBelow, fitted.may_slide_to);
     recombine_band(fitted.mesh, recombine_rules(options.all_quad), constraint_edges(fitted.mesh, geometry));
     smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations,
-           kMixedSearchBelow, fitted.may_slide_to);
+           kMixedFinalSearchBelow, fitted.may_slide_to);
     clock.lap("smooth");
     if (options.all_quad) {
       clock.begin("split into quads");

@@ -27,6 +27,10 @@ double squared_distance(const double* a, const double* b) {
 
 enum class CellFault { None, Degenerate, Inverted, Nonconvex };
 
+// The duplicate search goes through runs of one x while no point has more later runs within the
+// tolerance in x than this; otherwise through a grid.
+constexpr std::size_t kMaxRunsSearched = 32;
+
 // What is wrong with the cell nodes[0..k), in one pass along its edges. Degenerate is no element
 // at all, whatever its orientation (meshcheck.py's definition, plus flat corners): a repeated
 // node, a zero-length edge, an area of at most 1e-12 times the longest edge squared, or a corner
@@ -108,19 +112,19 @@ std::vector<std::pair<double, double>> sorted_positions(const Mesh& mesh) {
   return sorted;
 }
 
-// Sorted positions within the tolerance (at least kDuplicateNodeUlps ulps of the largest
-// coordinate) of another (counted once each but the first of a cluster).
-std::size_t count_duplicates(const std::vector<std::pair<double, double>>& pos, double length_tolerance) {
-  double largest = 0;
-  for (const auto& [x, y] : pos) largest = std::max({largest, std::abs(x), std::abs(y)});
-  const double tolerance = duplicate_node_tolerance(length_tolerance, largest);
-  // Runs of one x (the columns of a quadtree mesh are thousands of nodes long): in its own run
-  // a point's nearest later point is the next one; later runs within the tolerance in x are
-  // searched for a y within it.
-  std::vector<std::uint32_t> run_start;
-  for (std::size_t i = 0; i < pos.size(); ++i)
-    if (i == 0 || pos[i].first != pos[i - 1].first) run_start.push_back(static_cast<std::uint32_t>(i));
-  run_start.push_back(static_cast<std::uint32_t>(pos.size()));
+// Whether the sorted positions p and a later q are within the tolerance of each other in x and
+// in y, by the differences (exact between near doubles), as meshcheck.py measures: y - tolerance
+// would round.
+bool within_tolerance(const std::pair<double, double>& p, const std::pair<double, double>& q, double tolerance) {
+  return q.first - p.first <= tolerance && q.second - p.second <= tolerance && p.second - q.second <= tolerance;
+}
+
+// The sorted positions with a later one within the tolerance, through the runs of one x (the
+// columns of a quadtree mesh are thousands of nodes long): in its own run a point's nearest
+// later point is the next one; the later runs within the tolerance in x are searched for a y
+// within it. Linear while a point has few runs within the tolerance in x.
+std::size_t count_duplicates_by_runs(const std::vector<std::pair<double, double>>& pos,
+                                     const std::vector<std::uint32_t>& run_start, double tolerance) {
   const auto runs = static_cast<std::int64_t>(run_start.size() - 1);
   std::size_t duplicates = 0;
 #pragma omp parallel for schedule(dynamic, 16) reduction(+ : duplicates) if (pos.size() >= kMinParallelItems)
@@ -132,8 +136,7 @@ std::size_t count_duplicates(const std::vector<std::pair<double, double>>& pos, 
       for (auto later = static_cast<std::size_t>(r) + 1; !close && later < run_start.size() - 1 && pos[run_start[later]].first - x <= tolerance; ++later) {
         const auto first = pos.begin() + run_start[later];
         const auto last = pos.begin() + run_start[later + 1];
-        // The first point of the run not more than the tolerance below y, by the difference
-        // (exact between near doubles), as meshcheck.py measures: y - tolerance would round.
+        // The first point of the run not more than the tolerance below y.
         const auto at = std::partition_point(first, last, [&](const auto& p) { return y - p.second > tolerance; });
         close = at != last && at->second - y <= tolerance;
       }
@@ -141,6 +144,63 @@ std::size_t count_duplicates(const std::vector<std::pair<double, double>>& pos, 
     }
   }
   return duplicates;
+}
+
+// The same through a grid of cells twice the tolerance wide: a point within the tolerance of
+// another lies in its cell or a neighbouring one (rounding in the cell's index moves it by less
+// than half a cell). A cell holds at most nine points with none of the others within the
+// tolerance and later, so each cell's points are looked at a bounded number of times: O(n log n)
+// for any layout, such as a needle so long that the tolerance (a fraction of the diagonal)
+// spans thousands of distinct x across it, where the runs take quadratic time.
+std::size_t count_duplicates_by_grid(const std::vector<std::pair<double, double>>& pos, double tolerance) {
+  double xmin = pos[0].first, ymin = pos[0].second;
+  for (const auto& p : pos) ymin = std::min(ymin, p.second);
+  const double cell = 2 * tolerance;
+  struct Entry {
+    std::int64_t cx, cy;
+    std::uint32_t point;
+    bool operator<(const Entry& o) const { return cx != o.cx ? cx < o.cx : cy != o.cy ? cy < o.cy : point < o.point; }
+  };
+  std::vector<Entry> entries(pos.size());
+  for (std::uint32_t i = 0; i < pos.size(); ++i)
+    entries[i] = {static_cast<std::int64_t>(std::floor((pos[i].first - xmin) / cell)),
+                  static_cast<std::int64_t>(std::floor((pos[i].second - ymin) / cell)), i};
+  std::vector<Entry> sorted = entries;
+  std::sort(sorted.begin(), sorted.end());
+  std::size_t duplicates = 0;
+  for (std::uint32_t i = 0; i < pos.size(); ++i) {
+    bool close = false;
+    for (std::int64_t dx = -1; dx <= 1 && !close; ++dx)
+      for (std::int64_t dy = -1; dy <= 1 && !close; ++dy) {
+        const Entry key{entries[i].cx + dx, entries[i].cy + dy, i + 1};  // the cell's points after i
+        for (auto e = std::lower_bound(sorted.begin(), sorted.end(), key);
+             !close && e != sorted.end() && e->cx == key.cx && e->cy == key.cy; ++e)
+          close = within_tolerance(pos[i], pos[e->point], tolerance);
+      }
+    duplicates += close;
+  }
+  return duplicates;
+}
+
+// Sorted positions within the tolerance (at least kDuplicateNodeUlps ulps of the largest
+// coordinate) of a later one (each counted once but the last of a cluster).
+std::size_t count_duplicates(const std::vector<std::pair<double, double>>& pos, double length_tolerance) {
+  double largest = 0;
+  for (const auto& [x, y] : pos) largest = std::max({largest, std::abs(x), std::abs(y)});
+  const double tolerance = duplicate_node_tolerance(length_tolerance, largest);
+  std::vector<std::uint32_t> run_start;
+  for (std::size_t i = 0; i < pos.size(); ++i)
+    if (i == 0 || pos[i].first != pos[i - 1].first) run_start.push_back(static_cast<std::uint32_t>(i));
+  run_start.push_back(static_cast<std::uint32_t>(pos.size()));
+  // The most runs within the tolerance in x after one run (two pointers over the runs' x).
+  std::size_t widest = 0;
+  for (std::size_t r = 0, last = 0; r + 1 < run_start.size(); ++r) {
+    last = std::max(last, r);
+    while (last + 2 < run_start.size() && pos[run_start[last + 1]].first - pos[run_start[r]].first <= tolerance) ++last;
+    widest = std::max(widest, last - r);
+  }
+  return widest <= kMaxRunsSearched ? count_duplicates_by_runs(pos, run_start, tolerance)
+                                    : count_duplicates_by_grid(pos, tolerance);
 }
 
 // Whether node p lies strictly inside the edge a-b: within the tolerance of the edge's inside

@@ -5,12 +5,14 @@
 // the whole set.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <initializer_list>
 #include <limits>
 #include <map>
+#include <random>
 #include <set>
 #include <string>
 #include <utility>
@@ -168,6 +170,41 @@ TEST(MeshCheck, ACellThroughOneNodeTwiceIsDegenerate) {
   const MeshCheckReport e = check_mesh(eight.mesh());
   expect_fired(e, {"degenerate"});
   EXPECT_EQ(e.degenerate, 1u);
+}
+
+// Points in sorted order (x, then y) with a later one within the tolerance in x and in y, one by
+// one: what check_mesh's duplicate count must equal.
+std::size_t duplicates_by_brute_force(std::vector<std::pair<double, double>> p, double tolerance) {
+  std::sort(p.begin(), p.end());
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j)
+      if (p[j].first - p[i].first <= tolerance && std::abs(p[j].second - p[i].second) <= tolerance) {
+        ++count;
+        break;
+      }
+  return count;
+}
+
+TEST(MeshCheck, DuplicateCountsAgreeWithBruteForceWhateverTheTolerance) {
+  // Jittered points with many distinct x: at the small tolerances a point has few x within it
+  // (the search by runs of one x), at the large ones hundreds (the search by grid), and a
+  // tenth of the points are moved next to another so that clusters exist at every tolerance.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Mesh mesh;
+  std::vector<std::pair<double, double>> points;
+  for (int i = 0; i < 1500; ++i) {
+    double x = unit(random), y = unit(random) * 0.05;
+    if (i % 10 == 9) x = points[i / 2].first + 1e-4 * unit(random), y = points[i / 2].second - 1e-4 * unit(random);
+    points.emplace_back(x, y);
+    mesh.add_node(x, y);
+  }
+  for (const double tolerance : {1e-5, 2e-4, 3e-3, 0.03, 0.05}) {
+    const MeshCheckReport r = check_mesh(mesh, tolerance);
+    EXPECT_EQ(r.duplicate_nodes, duplicates_by_brute_force(points, tolerance)) << "tolerance " << tolerance;
+    EXPECT_GT(r.duplicate_nodes, 0u);
+  }
 }
 
 TEST(MeshCheck, AZeroLengthEdgeIsDegenerateAndItsEndsAreDuplicates) {

@@ -278,8 +278,11 @@ class EdgeGrid {
   }
 
  private:
-  int cell_x(double x) const { return std::clamp(static_cast<int>((x - x0_) * per_x_), 0, g_ - 1); }
-  int cell_y(double y) const { return std::clamp(static_cast<int>((y - y0_) * per_y_), 0, g_ - 1); }
+  int cell_x(double x) const { return cell_at((x - x0_) * per_x_); }
+  int cell_y(double y) const { return cell_at((y - y0_) * per_y_); }
+  // Clamped in doubles before the conversion: NaN (a node without finite coordinates, which
+  // makes its cells degenerate) and values beyond int must not reach it.
+  int cell_at(double t) const { return t >= 1 ? (t < g_ ? static_cast<int>(t) : g_ - 1) : 0; }
   // The cells edge e's widened box overlaps: x from, y from, x to, y to.
   std::array<int, 4> cells_of(std::uint32_t e) const {
     const double* a = &mesh_.xy[2 * edges_[e][0]];

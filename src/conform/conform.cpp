@@ -82,30 +82,39 @@ void split_shared_edge(LeafSides& sides, std::size_t i, int e, std::size_t j) {
   sides.split[j] |= static_cast<std::uint8_t>(1u << ((e + 2) % 4));
 }
 
+// A leaf reached in the search for an odd leaf: the step it came from (-1 at the start) and
+// that step's edge crossed to it.
+struct JoinStep {
+  std::size_t leaf;
+  std::int64_t from;
+  int edge;
+  int depth;
+};
+
 // Joins leaf s, of an odd number of split edges, to the nearest other such leaf through at most
 // kMaxJoinSteps leaves of its level (breadth first), splitting the edges along the way: each
-// leaf between gets two more split edges and stays even. Returns whether one was found.
+// leaf between gets two more split edges and stays even. None found: nothing changes.
 constexpr int kMaxJoinSteps = 4;
-bool join_to_nearest_odd_leaf(const Quadtree& tree, LeafSides& sides, std::size_t s, std::vector<std::array<std::int64_t, 4>>& steps) {
-  steps.assign(1, {static_cast<std::int64_t>(s), -1, -1, 0});  // leaf, step it came from, edge crossed, depth
+void join_to_nearest_odd_leaf(const Quadtree& tree, LeafSides& sides, std::size_t s, std::vector<JoinStep>& steps) {
+  steps.assign(1, JoinStep{s, -1, -1, 0});
   for (std::size_t head = 0; head < steps.size(); ++head) {
-    const auto [leaf, from, crossed, depth] = steps[head];
-    if (depth == kMaxJoinSteps) continue;
+    const JoinStep at = steps[head];
+    if (at.depth == kMaxJoinSteps) continue;
     for (int e = 0; e < 4; ++e) {
-      const std::int64_t j = same_level_neighbour(tree, sides, static_cast<std::size_t>(leaf), e);
-      if (j < 0 || std::any_of(steps.begin(), steps.end(), [j](const auto& step) { return step[0] == j; })) continue;
-      if (!has_odd_split(sides, static_cast<std::size_t>(j))) {
-        steps.push_back({j, static_cast<std::int64_t>(head), e, depth + 1});
+      const std::int64_t found = same_level_neighbour(tree, sides, at.leaf, e);
+      if (found < 0) continue;
+      const auto j = static_cast<std::size_t>(found);
+      if (std::any_of(steps.begin(), steps.end(), [j](const JoinStep& step) { return step.leaf == j; })) continue;
+      if (!has_odd_split(sides, j)) {
+        steps.push_back(JoinStep{j, static_cast<std::int64_t>(head), e, at.depth + 1});
         continue;
       }
-      split_shared_edge(sides, static_cast<std::size_t>(leaf), e, static_cast<std::size_t>(j));
-      for (std::int64_t k = static_cast<std::int64_t>(head); steps[k][1] >= 0; k = steps[k][1])
-        split_shared_edge(sides, static_cast<std::size_t>(steps[steps[k][1]][0]), static_cast<int>(steps[k][2]),
-                          static_cast<std::size_t>(steps[k][0]));
-      return true;
+      split_shared_edge(sides, at.leaf, e, j);
+      for (const JoinStep* k = &steps[head]; k->from >= 0; k = &steps[k->from])
+        split_shared_edge(sides, steps[k->from].leaf, k->edge, k->leaf);
+      return;
     }
   }
-  return false;
 }
 
 // Joins leaves with an odd number of split edges in pairs, splitting the edges between them. A
@@ -125,7 +134,7 @@ void pair_odd_leaves(const Quadtree& tree, LeafSides& sides) {
       break;
     }
   }
-  std::vector<std::array<std::int64_t, 4>> steps;
+  std::vector<JoinStep> steps;
   for (std::size_t i = 0; i < tree.size(); ++i)
     if (has_odd_split(sides, i)) join_to_nearest_odd_leaf(tree, sides, i, steps);
 }

@@ -132,13 +132,13 @@ std::size_t count_duplicates_by_runs(const std::vector<std::pair<double, double>
     const std::size_t end = run_start[r + 1];
     for (std::size_t i = run_start[r]; i < end; ++i) {
       const double x = pos[i].first, y = pos[i].second;  // not a structured binding: the lambda below reads y
-      bool close = i + 1 < end && pos[i + 1].second - y <= tolerance;
+      bool close = i + 1 < end && within_tolerance(pos[i], pos[i + 1], tolerance);
       for (auto later = static_cast<std::size_t>(r) + 1; !close && later < run_start.size() - 1 && pos[run_start[later]].first - x <= tolerance; ++later) {
         const auto first = pos.begin() + run_start[later];
         const auto last = pos.begin() + run_start[later + 1];
         // The first point of the run not more than the tolerance below y.
         const auto at = std::partition_point(first, last, [&](const auto& p) { return y - p.second > tolerance; });
-        close = at != last && at->second - y <= tolerance;
+        close = at != last && within_tolerance(pos[i], *at, tolerance);
       }
       duplicates += close;
     }
@@ -161,18 +161,20 @@ std::size_t count_duplicates_by_grid(const std::vector<std::pair<double, double>
     std::uint32_t point;
     bool operator<(const Entry& o) const { return cx != o.cx ? cx < o.cx : cy != o.cy ? cy < o.cy : point < o.point; }
   };
-  std::vector<Entry> entries(pos.size());
-  for (std::uint32_t i = 0; i < pos.size(); ++i)
-    entries[i] = {static_cast<std::int64_t>(std::floor((pos[i].first - xmin) / cell)),
-                  static_cast<std::int64_t>(std::floor((pos[i].second - ymin) / cell)), i};
-  std::vector<Entry> sorted = entries;
+  auto entry_of = [&](std::uint32_t i) {
+    return Entry{static_cast<std::int64_t>(std::floor((pos[i].first - xmin) / cell)),
+                 static_cast<std::int64_t>(std::floor((pos[i].second - ymin) / cell)), i};
+  };
+  std::vector<Entry> sorted(pos.size());
+  for (std::uint32_t i = 0; i < pos.size(); ++i) sorted[i] = entry_of(i);
   std::sort(sorted.begin(), sorted.end());
   std::size_t duplicates = 0;
   for (std::uint32_t i = 0; i < pos.size(); ++i) {
+    const Entry own = entry_of(i);
     bool close = false;
     for (std::int64_t dx = -1; dx <= 1 && !close; ++dx)
       for (std::int64_t dy = -1; dy <= 1 && !close; ++dy) {
-        const Entry key{entries[i].cx + dx, entries[i].cy + dy, i + 1};  // the cell's points after i
+        const Entry key{own.cx + dx, own.cy + dy, i + 1};  // the cell's points after i
         for (auto e = std::lower_bound(sorted.begin(), sorted.end(), key);
              !close && e != sorted.end() && e->cx == key.cx && e->cy == key.cy; ++e)
           close = within_tolerance(pos[i], pos[e->point], tolerance);

@@ -12,7 +12,6 @@
 #include "mesh/mesh_edges.hpp"
 #include "mixquad/mesh_check.hpp"
 #include "mesh/domain_check.hpp"
-#include "mixquad/quality.hpp"
 
 namespace mixquad {
 
@@ -282,7 +281,7 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
   const double node_tolerance = length_tolerance(b);
   std::vector<double> region_area(b.regions.size(), 0.0);
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
-    const double area = cell_signed_area(mesh, c);
+    const double area = polygon_signed_area(mesh.xy.data(), mesh.cell_begin(c), mesh.cell_size(c));
     region_area[mesh.cell_region[c]] += area;
     // Only cells at the boundary or an interface can lie outside their region: with the
     // outlines closed, on the polyline and one loop per input loop, and the areas right, a cell

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 #include "core/measures.hpp"
 #include "core/parallel.hpp"
@@ -38,9 +39,13 @@ constexpr std::size_t kMaxRunsSearched = 32;
 // corner that does not turn left is not convex. A corner's cross product from its two edges,
 // (o - a) x (b - o), is exactly minus (a - o) x (b - o) in doubles (negation is exact), and at a
 // corner that is not flat its sign is the turn's.
-CellFault cell_fault(const double* xy, const std::uint32_t* nodes, std::size_t k) {
+// Written without an early return, so that with k a constant (a triangle, a quad) the loops
+// unroll into straight code: a zero-length edge makes a flat corner (a turn of 0 <= 0).
+template <class Size>
+CellFault cell_fault_of(const double* xy, const std::uint32_t* nodes, Size k) {
+  bool repeated = false;
   for (std::size_t i = 1; i < k; ++i)
-    if (std::find(nodes, nodes + i, nodes[i]) != nodes + i) return CellFault::Degenerate;
+    for (std::size_t j = 0; j < i; ++j) repeated |= nodes[i] == nodes[j];
   const double* o = &xy[2 * nodes[0]];
   const double* last = &xy[2 * nodes[k - 1]];
   double in_x = o[0] - last[0], in_y = o[1] - last[1];  // the edge into corner o
@@ -51,18 +56,23 @@ CellFault cell_fault(const double* xy, const std::uint32_t* nodes, std::size_t k
     const double* b = &xy[2 * nodes[i + 1 < k ? i + 1 : 0]];
     const double out_x = b[0] - o[0], out_y = b[1] - o[1];
     const double out2 = out_x * out_x + out_y * out_y;
-    if (out2 == 0) return CellFault::Degenerate;
     longest2 = std::max(longest2, out2);
     const double turn = in_x * out_y - in_y * out_x;
-    flat_corner = flat_corner || turn * turn <= 1e-24 * in2 * out2;  // |sine| <= 1e-12
-    reflex_corner = reflex_corner || turn <= 0;
+    flat_corner |= turn * turn <= 1e-24 * in2 * out2;  // |sine| <= 1e-12
+    reflex_corner |= turn <= 0;
     o = b;
     in_x = out_x, in_y = out_y, in2 = out2;
   }
   const double area = polygon_signed_area(xy, nodes, k);
-  if (!std::isfinite(area) || std::abs(area) <= 1e-12 * longest2 || flat_corner) return CellFault::Degenerate;
+  if (repeated || !std::isfinite(area) || std::abs(area) <= 1e-12 * longest2 || flat_corner) return CellFault::Degenerate;
   if (area <= 0) return CellFault::Inverted;
   return k > 3 && reflex_corner ? CellFault::Nonconvex : CellFault::None;
+}
+
+CellFault cell_fault(const double* xy, const std::uint32_t* nodes, std::size_t k) {
+  if (k == 4) return cell_fault_of(xy, nodes, std::integral_constant<std::size_t, 4>{});
+  if (k == 3) return cell_fault_of(xy, nodes, std::integral_constant<std::size_t, 3>{});
+  return cell_fault_of(xy, nodes, k);
 }
 
 // The positions of the nodes with finite coordinates (a node with others is in a degenerate
@@ -209,6 +219,10 @@ std::size_t count_duplicates(const std::vector<std::pair<double, double>>& pos, 
 // (meshcheck.py's rule: strictly closer than it to the edge, farther from both ends), or
 // exactly on it between its ends.
 bool hangs_on_edge(const double* p, const double* a, const double* b, double tolerance) {
+  // Beyond the edge's box widened by the tolerance, p is farther than that from the edge.
+  if (p[0] < std::min(a[0], b[0]) - tolerance || p[0] > std::max(a[0], b[0]) + tolerance ||
+      p[1] < std::min(a[1], b[1]) - tolerance || p[1] > std::max(a[1], b[1]) + tolerance)
+    return false;
   const double len2 = squared_distance(a, b);
   const double t = ((p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1])) / len2;
   if (t <= 0 || t >= 1) return false;
@@ -240,8 +254,9 @@ class EdgeGrid {
     y0_ -= tolerance;
     x1_ += tolerance;
     y1_ += tolerance;
-    // About one cell an edge; fewer where long edges would each cover many cells.
-    for (g_ = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(edges.size())))); ; g_ = (g_ + 1) / 2) {
+    // About sixteen cells an edge (boundary edges are short beside the box, and a node tests
+    // the edges of its cell); fewer where long edges would each cover many cells.
+    for (g_ = std::max(1, static_cast<int>(4 * std::sqrt(static_cast<double>(edges.size())))); ; g_ = (g_ + 1) / 2) {
       per_x_ = g_ / std::max(x1_ - x0_, 1e-300);
       per_y_ = g_ / std::max(y1_ - y0_, 1e-300);
       std::size_t entries = 0;

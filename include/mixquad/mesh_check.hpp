@@ -106,11 +106,12 @@ struct QualityFloors {
   double min_quad_jacobian;
   double small_input_angle_deg;
 };
-// Every fitted mesh meets these (the guarantee matrix asserts them in both modes).
+// The floors the CLI reports against for the mixed mode, and the all-quad mode's guarantee
+// (the guarantee matrix asserts them there).
 constexpr QualityFloors kMixedFloors{15.0, 0.3, 30.0};
 // The mixed mode's target: every angle at least 20 degrees, quad corners within [30, 150]
 // (scaled Jacobian 0.5), half the input angle inside input angles under 40. The guarantee
-// matrix counts the meshes that meet it.
+// matrix asserts it for every mixed mesh.
 constexpr QualityFloors kMixedTargetFloors{20.0, 0.5, 40.0};
 // The all-quad mode's target, corners within [40, 140] degrees: most meshes meet it (the
 // guarantee matrix counts them), not yet all.

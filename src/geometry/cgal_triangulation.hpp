@@ -466,13 +466,19 @@ struct Band {
     void run() {
       std::size_t added = 0;
       for (int pass = 0; pass < kMaxPasses && added < request_.max_points; ++pass) {
+        too_short_.clear();
         const std::vector<std::array<Vertex_handle, 3>> bad = bad_triangles();
         std::size_t added_this_pass = 0;
+        for (const auto& t : too_short_) {
+          if (added >= request_.max_points) break;
+          Face_handle f;
+          if (cdt_.is_face(t[0], t[1], t[2], f) && split_long_leg(f)) ++added, ++added_this_pass;
+        }
         for (const auto& t : bad) {
           if (added >= request_.max_points) break;
           Face_handle f;
           if (!cdt_.is_face(t[0], t[1], t[2], f)) continue;  // already changed in this pass
-          if (refine(f)) ++added, ++added_this_pass;
+          if (refine(f) || split_long_leg(f)) ++added, ++added_this_pass;
         }
         if (added_this_pass == 0) break;
       }
@@ -503,12 +509,30 @@ struct Band {
           if (a < worst_angle) worst_angle = a, worst = i;
           shortest = std::min(shortest, std::hypot(p[(i + 1) % 3].x - p[i].x, p[(i + 1) % 3].y - p[i].y));
         }
-        if (worst_angle >= request_.min_angle_deg || shortest < request_.min_edge_length) continue;
+        if (worst_angle >= request_.min_angle_deg) continue;
         // The edges at the worst corner are f's edges opposite the two other vertices.
         if (f->is_constrained((worst + 1) % 3) && f->is_constrained((worst + 2) % 3)) continue;
-        bad.push_back({f->vertex(0), f->vertex(1), f->vertex(2)});
+        if (shortest >= request_.min_edge_length) bad.push_back({f->vertex(0), f->vertex(1), f->vertex(2)});
+        else too_short_.push_back({f->vertex(0), f->vertex(1), f->vertex(2)});
       }
       return bad;
+    }
+
+    // Where f is the triangle of an input corner (its two edges at a vertex constrained, the
+    // third not) whose sides differ by more than twice, the corner makes f's small angle at the
+    // far end of the longer side, whatever refinement does inside: that side is split (again in
+    // later passes while the two still differ so). The pieces are no shorter than the corner's
+    // shorter side, the input's own scale, which may be far below the size refinement keeps to
+    // under coarse cells (a tightly curved boundary at a coarse level).
+    bool split_long_leg(Face_handle f) {
+      for (int v = 0; v < 3; ++v) {
+        const int first = (v + 1) % 3, second = (v + 2) % 3;  // f's edges at vertex v
+        if (!f->is_constrained(first) || !f->is_constrained(second) || f->is_constrained(v)) continue;
+        const double a = edge_length(Edge(f, first)), b = edge_length(Edge(f, second));
+        const Edge longer(f, a > b ? first : second);
+        return std::max(a, b) >= 2 * std::min(a, b) && splittable(longer) && split_at_midpoint(longer);
+      }
+      return false;
     }
 
     bool splittable(const Edge& e) const {
@@ -596,8 +620,11 @@ struct Band {
     }
 
     bool split(const Edge& e) {
+      return edge_length(e) >= 2 * shortest_edge_near(e) && split_at_midpoint(e);
+    }
+
+    bool split_at_midpoint(const Edge& e) {
       const Vertex_handle a = e.first->vertex(Cdt::cw(e.second)), b = e.first->vertex(Cdt::ccw(e.second));
-      if (edge_length(e) < 2 * shortest_edge_near(e)) return false;
       // Both ends lie on one input segment (the constraint), so the midpoint does too.
       const std::array<std::uint32_t, 2> on = constraint_of(a, b);
       const Point mid = onto_segment(points_, on, CGAL::midpoint(a->point(), b->point()));
@@ -613,6 +640,7 @@ struct Band {
     const RefinementRequest& request_;
     const std::vector<TriangulationPoint>& points_;
     std::vector<Pair> frozen_;
+    std::vector<std::array<Vertex_handle, 3>> too_short_;  // this pass's small-angle triangles with an edge too short to refine
     mutable std::vector<Face_handle> conflicts_;  // scratch
   };
 

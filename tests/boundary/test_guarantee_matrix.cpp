@@ -3,12 +3,12 @@
 // alone and with -a 1..4, gives a mesh the library checker accepts: oriented, conforming,
 // closed boundary with one loop per input loop, boundary nodes on the polyline, every sharp
 // feature a node, nothing outside, the domain's area; and the quality floors
-// (check_quality_floors: kMixedFloors, quads' scaled Jacobian >= 0.3, angles >= 15 degrees except
-// in small input angles) with at least 30 % quads in every mesh; and with --all-quad, quads
-// only, within the same floors. It prints the quad share per input and how many meshes meet
-// the mode's target: kMixedTargetFloors (20 degrees, scaled Jacobian 0.5, except in input
-// angles under 40), kAllQuadFloors (corners in [40, 140] degrees, except in input angles under
-// 40).
+// (check_quality_floors: kMixedTargetFloors, angles >= 20 degrees and quads' scaled Jacobian >=
+// 0.5, except in input angles under 40 degrees, where half the input angle is the floor) with at
+// least 30 % quads in every mesh; and with --all-quad, quads only, within kMixedFloors (15
+// degrees, 0.3). It prints the quad share per input and how many meshes meet the mode's
+// target: kMixedTargetFloors, kAllQuadFloors (corners in [40, 140] degrees, except in input
+// angles under 40).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -63,7 +63,9 @@ double check_every_level(const std::string& file, bool all_quad) {
     EXPECT_TRUE(check.valid()) << check.problems();
     const QualityReport q = quality_report(r.mesh);
     EXPECT_GT(q.min_jacobian, 0.0);
-    const QualityFloorReport floors = check_quality_floors(r.mesh, domain, kMixedFloors);
+    // The mixed mode is held to its target; the all-quad mode to the mixed floors, its own
+    // target (kAllQuadFloors) counted.
+    const QualityFloorReport floors = check_quality_floors(r.mesh, domain, all_quad ? kMixedFloors : kMixedTargetFloors);
     EXPECT_TRUE(floors.met()) << floors.problems();
     within_target += check_quality_floors(r.mesh, domain, all_quad ? kAllQuadFloors : kMixedTargetFloors).met();
     ++meshes;

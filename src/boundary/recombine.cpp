@@ -1,6 +1,7 @@
 #include "boundary/recombine.hpp"
 
 #include "core/measures.hpp"
+#include "mesh/mesh_edges.hpp"
 #include "mesh/keep_cells.hpp"
 #include "mixquad/mesh_check.hpp"
 
@@ -173,6 +174,108 @@ std::size_t recombine_band(Mesh& mesh, const RecombineRules& rules, const KeptEd
     mesh.add_cell(cells.node.begin() + cells.offset[c], cells.node.begin() + cells.offset[c + 1], level, kNoLeaf,
                   cells.part[c]);
   return cells.node.size() - 3 * cells.size();
+}
+
+namespace {
+
+// The worst corner of a quad and a triangle: the smallest sine of their corners, a corner far
+// from 90 degrees either way (a triangle's is its smallest angle's; a quad's is its scaled
+// Jacobian).
+double pair_score(const double* xy, const std::uint32_t* quad, const std::uint32_t* triangle) {
+  return std::min(worst_corner_sine(xy, quad, 4), worst_corner_sine(xy, triangle, 3));
+}
+
+// A cut may lower a quad's scaled Jacobian down to this, not further: the worst quads of a mesh
+// are below it (0.5-0.71), so that cutting a triangle's small angle away leaves them as they are.
+constexpr double kGoodQuad = 0.75;
+
+// Whether a cut meets the mixed mode's target floors: the quad's scaled Jacobian, the
+// triangle's smallest angle.
+bool within_target(const double* xy, const std::uint32_t* quad, const std::uint32_t* triangle) {
+  static const double triangle_floor = std::sin(kMixedTargetFloors.min_angle_deg * M_PI / 180);
+  return worst_corner_sine(xy, quad, 4) >= kMixedTargetFloors.min_quad_jacobian &&
+         worst_corner_sine(xy, triangle, 3) >= triangle_floor;
+}
+
+// A band quad and a band triangle of one region that share an edge which need not stay, with
+// their pair_score.
+struct QuadTrianglePair {
+  double score;
+  std::uint32_t quad, triangle;
+  double quad_sine;  // the quad's worst corner sine (scaled Jacobian)
+  bool operator<(const QuadTrianglePair& o) const { return std::tie(score, quad, triangle) < std::tie(o.score, o.quad, o.triangle); }
+};
+
+std::vector<QuadTrianglePair> quad_triangle_pairs(const Mesh& mesh, double below, const KeptEdge& kept) {
+  std::vector<char> band(mesh.num_cells());
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) band[c] = mesh.cell_leaf[c] == kNoLeaf;
+  std::vector<QuadTrianglePair> pairs;
+  for (const SharedEdge& e : shared_edges(mesh, &band)) {
+    std::uint32_t quad = e.cells[0], triangle = e.cells[1];
+    if (mesh.cell_size(quad) == 3) std::swap(quad, triangle);
+    if (mesh.cell_size(quad) != 4 || mesh.cell_size(triangle) != 3) continue;
+    if (mesh.cell_region[quad] != mesh.cell_region[triangle] || (kept && kept(e.nodes[0], e.nodes[1]))) continue;
+    const double score = pair_score(mesh.xy.data(), mesh.cell_begin(quad), mesh.cell_begin(triangle));
+    if (score < below) pairs.push_back({score, quad, triangle, worst_corner_sine(mesh.xy.data(), mesh.cell_begin(quad), 4)});
+  }
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
+// The pentagon the quad and the triangle make, counter-clockwise: the quad's nodes from the end
+// of the shared edge round to its start, then the triangle's third node.
+std::array<std::uint32_t, 5> pentagon(const Mesh& mesh, std::uint32_t quad, std::uint32_t triangle) {
+  const std::uint32_t* q = mesh.cell_begin(quad);
+  const std::uint32_t* t = mesh.cell_begin(triangle);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 3; ++j)
+      // The triangle walks the quad's edge q[i] -> q[i + 1] the other way.
+      if (t[j] == q[(i + 1) % 4] && t[(j + 1) % 3] == q[i])
+        return {q[(i + 1) % 4], q[(i + 2) % 4], q[(i + 3) % 4], q[i], t[(j + 2) % 3]};
+  return {kNoLeaf, 0, 0, 0, 0};  // not reached: the pair shares an edge
+}
+
+// The pentagon's cut k is the triangle p[k], p[k+1], p[k+2] and the quad p[k+2], p[k+3], p[k+4],
+// p[k]. The cut whose worst corner is best, if it beats the pair's, meets the target floors and
+// leaves the quad no worse than it was or kGoodQuad; -1 if none does.
+int best_cut(const double* xy, const std::array<std::uint32_t, 5>& p, const QuadTrianglePair& pair) {
+  double best = pair.score;
+  int cut = -1;
+  for (int k = 0; k < 5; ++k) {
+    const std::uint32_t triangle[3] = {p[k], p[(k + 1) % 5], p[(k + 2) % 5]};
+    const std::uint32_t quad[4] = {p[(k + 2) % 5], p[(k + 3) % 5], p[(k + 4) % 5], p[k]};
+    const double score = pair_score(xy, quad, triangle);
+    if (score > best + 1e-9 && within_target(xy, quad, triangle) &&
+        worst_corner_sine(xy, quad, 4) >= std::min(pair.quad_sine, kGoodQuad))
+      best = score, cut = k;
+  }
+  return cut;
+}
+
+}  // namespace
+
+std::size_t recut_quad_triangle_pairs(Mesh& mesh, double below, const KeptEdge& kept) {
+  std::size_t recut = 0;
+  // A cut changes the pairs around it: a few passes, each over pairs of cells not yet changed in it.
+  for (int pass = 0; pass < 3; ++pass) {
+    std::vector<char> changed(mesh.num_cells(), 0);
+    std::size_t recut_this_pass = 0;
+    for (const QuadTrianglePair& pair : quad_triangle_pairs(mesh, below, kept)) {
+      if (changed[pair.quad] || changed[pair.triangle]) continue;
+      const std::array<std::uint32_t, 5> p = pentagon(mesh, pair.quad, pair.triangle);
+      const int k = p[0] == kNoLeaf ? -1 : best_cut(mesh.xy.data(), p, pair);
+      if (k < 0) continue;
+      std::uint32_t* quad = mesh.cell_node.data() + mesh.cell_offset[pair.quad];
+      std::uint32_t* triangle = mesh.cell_node.data() + mesh.cell_offset[pair.triangle];
+      for (int i = 0; i < 3; ++i) triangle[i] = p[(k + i) % 5];
+      for (int i = 0; i < 4; ++i) quad[i] = p[(k + 2 + i) % 5];
+      changed[pair.quad] = changed[pair.triangle] = 1;
+      ++recut_this_pass;
+    }
+    recut += recut_this_pass;
+    if (recut_this_pass == 0) break;
+  }
+  return recut;
 }
 
 }  // namespace mixquad

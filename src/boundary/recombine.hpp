@@ -44,4 +44,12 @@ void recombine_triangles(const std::vector<double>& xy, const std::vector<std::a
 // number of quads made.
 std::size_t recombine_band(Mesh& mesh, const RecombineRules& rules, const KeptEdge& kept = {});
 
+// Where a band quad and a band triangle of one region share an edge that need not stay, and the
+// two have a corner whose sine is under `below`: their pentagon has five cuts into a triangle
+// and a quad (the nodes stay), and the cut whose worst corner (smallest sine) is best replaces
+// theirs if it beats them, meets the mixed mode's target floors and leaves the quad's scaled
+// Jacobian no lower than it was, or than 0.75 (worst pairs first). The quad share stays.
+// Returns the number of pairs cut again.
+std::size_t recut_quad_triangle_pairs(Mesh& mesh, double below, const KeptEdge& kept = {});
+
 }  // namespace mixquad

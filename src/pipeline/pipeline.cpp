@@ -75,6 +75,8 @@ RecombineRules recombine_rules(bool all_quad) { return all_quad ? RecombineRules
 // the same in the all-quad mode.
 constexpr double kMixedSearchBelow = 0.55;
 constexpr double kMixedFinalSearchBelow = 0.75;
+// Quad-triangle pairs with a corner sine under this are cut again where a better cut exists.
+constexpr double kRecutBelow = 0.75;
 constexpr double kAllQuadSearchBelow = 0.75;
 
 // Debug builds check each stage's promise as it hands over; release builds leave it to the
@@ -229,7 +231,8 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
     FittedMesh fitted = fit_boundary(std::move(*conforming), tree, geometry, band);
     conforming.reset();
     clock.lap("fit boundary");
-    // Smooth the band's triangles, pair them into quads, smooth again.
+    // Smooth the band's triangles, pair them into quads, smooth again, cut bad quad-triangle
+    // pairs again.
     clock.begin("smooth");
     const int iterations = options.smooth ? options.smoothing_iterations : 0;
     smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations,
@@ -237,6 +240,9 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
     recombine_band(fitted.mesh, recombine_rules(options.all_quad), constraint_edges(fitted.mesh, geometry));
     smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations,
            kMixedFinalSearchBelow, fitted.may_slide_to);
+    // After the smoothing, so that no pair it leaves comes out worse (before it, the smoothing
+    // gained more on some meshes and lost on others).
+    if (!options.all_quad) recut_quad_triangle_pairs(fitted.mesh, kRecutBelow, constraint_edges(fitted.mesh, geometry));
     clock.lap("smooth");
     if (options.all_quad) {
       clock.begin("split into quads");

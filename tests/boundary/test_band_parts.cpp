@@ -2,6 +2,7 @@
 // constrained smoothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "boundary/recombine.hpp"
@@ -89,6 +90,47 @@ TEST(Recombine, AugmentingPathsPairTheTrianglesTheGreedyPairingLeaves) {
     EXPECT_EQ(augmented.offset[c + 1] - augmented.offset[c], 4u);
     EXPECT_GE(worst_corner_sine(xy.data(), augmented.node.data() + augmented.offset[c], 4), 0.4);
   }
+}
+
+// A pentagon cut into a quad (nodes 3, 4, 0, 1) and a triangle (1, 2, 3) whose worst corner is
+// 26 degrees; the cut along 0-2 makes the triangle 0, 1, 2 (42 degrees at worst) and a quad of
+// scaled Jacobian 0.80.
+Mesh badly_cut_pentagon(std::uint32_t triangle_region = 0) {
+  Mesh m;
+  for (const auto& [x, y] : {std::pair{0.0, 0.0}, {1.0, 0.0}, {1.1, 1.0}, {0.5, 1.35}, {-0.1, 1.0}}) m.add_node(x, y);
+  const std::uint32_t quad[4] = {3, 4, 0, 1}, triangle[3] = {1, 2, 3};
+  m.add_cell(quad, quad + 4, 0, kNoLeaf);
+  m.add_cell(triangle, triangle + 3, 0, kNoLeaf, triangle_region);
+  m.region_label = {0, 1};
+  return m;
+}
+
+double worst_corner(const Mesh& m) {
+  double worst = 1;
+  for (std::size_t c = 0; c < m.num_cells(); ++c) worst = std::min(worst, worst_corner_sine(m.xy.data(), m.cell_begin(c), m.cell_size(c)));
+  return worst;
+}
+
+TEST(RecutQuadTrianglePairs, CutsThePentagonWhereItsWorstCornerIsBest) {
+  Mesh m = badly_cut_pentagon();
+  EXPECT_LT(worst_corner(m), 0.44);
+  EXPECT_EQ(recut_quad_triangle_pairs(m, 0.75), 1u);
+  EXPECT_GT(worst_corner(m), 0.66);
+  ASSERT_EQ(m.num_cells(), 2u);
+  EXPECT_EQ(m.cell_size(0), 4u);
+  EXPECT_EQ(m.cell_size(1), 3u);
+  EXPECT_GE(worst_corner_sine(m.xy.data(), m.cell_begin(0), 4), 0.75);
+  EXPECT_TRUE(check_mesh(m).valid()) << check_mesh(m).problems();
+  // The same outline: five boundary edges, the pentagon's.
+  EXPECT_EQ(check_mesh(m).boundary_edges, 5u);
+}
+
+TEST(RecutQuadTrianglePairs, KeepsAKeptEdgeAndAnInterface) {
+  // The shared edge 1-3 must stay, or the two cells lie in two regions.
+  Mesh kept = badly_cut_pentagon();
+  EXPECT_EQ(recut_quad_triangle_pairs(kept, 0.75, [](std::uint32_t a, std::uint32_t b) { return std::min(a, b) == 1 && std::max(a, b) == 3; }), 0u);
+  Mesh interface = badly_cut_pentagon(1);
+  EXPECT_EQ(recut_quad_triangle_pairs(interface, 0.75), 0u);
 }
 
 // A 6x6 grid of quads over [0,6]^2, interior nodes jittered; the bottom row's inner nodes

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <type_traits>
 
 namespace mixquad::band_triangulation {
@@ -465,6 +466,9 @@ struct Band {
 
     void run() {
       std::size_t added = 0;
+      // Triangles that failed are passed over until a pass adds nothing; then one pass tries
+      // every bad triangle again, and only a full pass that adds nothing ends refinement.
+      bool full_pass = false;
       for (int pass = 0; pass < kMaxPasses && added < request_.max_points; ++pass) {
         too_short_.clear();
         const std::vector<std::array<Vertex_handle, 3>> bad = bad_triangles();
@@ -476,16 +480,26 @@ struct Band {
         }
         for (const auto& t : bad) {
           if (added >= request_.max_points) break;
+          const Triple key = sorted_triple(t);
+          if (!full_pass && failed_.count(key)) continue;
           Face_handle f;
           if (!cdt_.is_face(t[0], t[1], t[2], f)) continue;  // already changed in this pass
           if (refine(f) || split_long_leg(f)) ++added, ++added_this_pass;
+          else failed_.insert(key);
         }
-        if (added_this_pass == 0) break;
+        if (added_this_pass == 0 && full_pass) break;
+        full_pass = added_this_pass == 0;
       }
     }
 
    private:
     using Pair = std::pair<const void*, const void*>;
+    using Triple = std::array<const void*, 3>;
+    static Triple sorted_triple(const std::array<Vertex_handle, 3>& t) {
+      Triple key{&*t[0], &*t[1], &*t[2]};
+      std::sort(key.begin(), key.end());
+      return key;
+    }
     static Pair ordered(Vertex_handle a, Vertex_handle b) {
       const void* x = &*a;
       const void* y = &*b;
@@ -640,6 +654,9 @@ struct Band {
     const RefinementRequest& request_;
     const std::vector<TriangulationPoint>& points_;
     std::vector<Pair> frozen_;
+    // Triangles (by their vertices) whose refinement failed (a needle's band has tens of
+    // thousands that no point can fix, where a pass adds a handful of points elsewhere).
+    std::set<Triple> failed_;
     std::vector<std::array<Vertex_handle, 3>> too_short_;  // this pass's small-angle triangles with an edge too short to refine
     mutable std::vector<Face_handle> conflicts_;  // scratch
   };

@@ -185,9 +185,38 @@ double pair_score(const double* xy, const std::uint32_t* quad, const std::uint32
   return std::min(worst_corner_sine(xy, quad, 4), worst_corner_sine(xy, triangle, 3));
 }
 
-// A cut may lower a quad's scaled Jacobian down to this, not further: the worst quads of a mesh
-// are below it (0.5-0.71), so that cutting a triangle's small angle away leaves them as they are.
+// A cut may lower a quad's scaled Jacobian down to this or to the band's worst quad, whichever
+// is higher, and may not make a corner larger than the band's largest: what the mesh's worst
+// cells measure stays, where cutting a triangle's small angle away trades some of a good quad.
 constexpr double kGoodQuad = 0.75;
+
+// The band's worst quad corner sine and largest corner (degrees), which cuts keep to.
+struct BandExtremes {
+  double worst_quad_sine = 1.0;
+  double largest_corner_deg = 0.0;
+};
+
+double largest_corner_deg(const double* xy, const std::uint32_t* nodes, std::size_t n) {
+  double largest = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* o = &xy[2 * nodes[i]];
+    const double* a = &xy[2 * nodes[(i + 1) % n]];
+    const double* b = &xy[2 * nodes[(i + n - 1) % n]];
+    largest = std::max(largest, corner_angle_deg(Point2{o[0], o[1]}, Point2{a[0], a[1]}, Point2{b[0], b[1]}));
+  }
+  return largest;
+}
+
+BandExtremes band_extremes(const Mesh& mesh) {
+  BandExtremes e;
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    if (mesh.cell_leaf[c] != kNoLeaf) continue;
+    const std::size_t n = mesh.cell_size(c);
+    if (n == 4) e.worst_quad_sine = std::min(e.worst_quad_sine, worst_corner_sine(mesh.xy.data(), mesh.cell_begin(c), 4));
+    e.largest_corner_deg = std::max(e.largest_corner_deg, largest_corner_deg(mesh.xy.data(), mesh.cell_begin(c), n));
+  }
+  return e;
+}
 
 // Whether a cut meets the mixed mode's target floors: the quad's scaled Jacobian, the
 // triangle's smallest angle.
@@ -237,16 +266,18 @@ std::array<std::uint32_t, 5> pentagon(const Mesh& mesh, std::uint32_t quad, std:
 
 // The pentagon's cut k is the triangle p[k], p[k+1], p[k+2] and the quad p[k+2], p[k+3], p[k+4],
 // p[k]. The cut whose worst corner is best, if it beats the pair's, meets the target floors and
-// leaves the quad no worse than it was or kGoodQuad; -1 if none does.
-int best_cut(const double* xy, const std::array<std::uint32_t, 5>& p, const QuadTrianglePair& pair) {
+// keeps to the band's extremes (see kGoodQuad); -1 if none does.
+int best_cut(const double* xy, const std::array<std::uint32_t, 5>& p, const QuadTrianglePair& pair,
+             const BandExtremes& band) {
+  const double quad_floor = std::min(pair.quad_sine, std::max(band.worst_quad_sine, kGoodQuad));
   double best = pair.score;
   int cut = -1;
   for (int k = 0; k < 5; ++k) {
     const std::uint32_t triangle[3] = {p[k], p[(k + 1) % 5], p[(k + 2) % 5]};
     const std::uint32_t quad[4] = {p[(k + 2) % 5], p[(k + 3) % 5], p[(k + 4) % 5], p[k]};
     const double score = pair_score(xy, quad, triangle);
-    if (score > best + 1e-9 && within_target(xy, quad, triangle) &&
-        worst_corner_sine(xy, quad, 4) >= std::min(pair.quad_sine, kGoodQuad))
+    if (score > best + 1e-9 && within_target(xy, quad, triangle) && worst_corner_sine(xy, quad, 4) >= quad_floor &&
+        std::max(largest_corner_deg(xy, quad, 4), largest_corner_deg(xy, triangle, 3)) <= band.largest_corner_deg)
       best = score, cut = k;
   }
   return cut;
@@ -256,6 +287,7 @@ int best_cut(const double* xy, const std::array<std::uint32_t, 5>& p, const Quad
 
 std::size_t recut_quad_triangle_pairs(Mesh& mesh, double below, const KeptEdge& kept) {
   std::size_t recut = 0;
+  const BandExtremes band = band_extremes(mesh);
   // A cut changes the pairs around it: a few passes, each over pairs of cells not yet changed in it.
   for (int pass = 0; pass < 3; ++pass) {
     std::vector<char> changed(mesh.num_cells(), 0);
@@ -263,7 +295,7 @@ std::size_t recut_quad_triangle_pairs(Mesh& mesh, double below, const KeptEdge& 
     for (const QuadTrianglePair& pair : quad_triangle_pairs(mesh, below, kept)) {
       if (changed[pair.quad] || changed[pair.triangle]) continue;
       const std::array<std::uint32_t, 5> p = pentagon(mesh, pair.quad, pair.triangle);
-      const int k = p[0] == kNoLeaf ? -1 : best_cut(mesh.xy.data(), p, pair);
+      const int k = p[0] == kNoLeaf ? -1 : best_cut(mesh.xy.data(), p, pair, band);
       if (k < 0) continue;
       std::uint32_t* quad = mesh.cell_node.data() + mesh.cell_offset[pair.quad];
       std::uint32_t* triangle = mesh.cell_node.data() + mesh.cell_offset[pair.triangle];

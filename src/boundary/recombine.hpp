@@ -48,7 +48,8 @@ std::size_t recombine_band(Mesh& mesh, const RecombineRules& rules, const KeptEd
 // two have a corner whose sine is under `below`: their pentagon has five cuts into a triangle
 // and a quad (the nodes stay), and the cut whose worst corner (smallest sine) is best replaces
 // theirs if it beats them, meets the mixed mode's target floors and leaves the quad's scaled
-// Jacobian no lower than it was, or than 0.75 (worst pairs first). The quad share stays.
+// Jacobian no lower than it was or than 0.75 and the band's worst quad, and no corner larger than
+// the band's largest (worst pairs first). The quad share stays.
 // Returns the number of pairs cut again.
 std::size_t recut_quad_triangle_pairs(Mesh& mesh, double below, const KeptEdge& kept = {});
 

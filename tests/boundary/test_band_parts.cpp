@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "boundary/recombine.hpp"
 #include "core/measures.hpp"
+#include "mesh/keep_cells.hpp"
 #include "geometry/constrained_triangulation.hpp"
 #include "mixquad/mesh_check.hpp"
 #include "smooth/smooth.hpp"
@@ -92,22 +94,27 @@ TEST(Recombine, AugmentingPathsPairTheTrianglesTheGreedyPairingLeaves) {
   }
 }
 
-// A pentagon cut into a quad (nodes 3, 4, 0, 1) and a triangle (1, 2, 3) whose worst corner is
-// 26 degrees; the cut along 0-2 makes the triangle 0, 1, 2 (42 degrees at worst) and a quad of
-// scaled Jacobian 0.80.
+// A pentagon cut into a quad (nodes 3, 4, 0, 1; scaled Jacobian 0.91) and a triangle (1, 2, 3)
+// whose worst corner is 26 degrees; the cut along 0-2 makes the triangle 0, 1, 2 (42 degrees at
+// worst) and a quad of scaled Jacobian 0.80. Apart, a parallelogram of 40 and 140 degrees, the
+// band's worst quad, which lets the cut lower the pentagon's quad to 0.75.
 Mesh badly_cut_pentagon(std::uint32_t triangle_region = 0) {
   Mesh m;
   for (const auto& [x, y] : {std::pair{0.0, 0.0}, {1.0, 0.0}, {1.1, 1.0}, {0.5, 1.35}, {-0.1, 1.0}}) m.add_node(x, y);
-  const std::uint32_t quad[4] = {3, 4, 0, 1}, triangle[3] = {1, 2, 3};
+  const double c = std::cos(40 * M_PI / 180), s = std::sin(40 * M_PI / 180);
+  for (const auto& [x, y] : {std::pair{10.0, 0.0}, {11.0, 0.0}, {11 + c, s}, {10 + c, s}}) m.add_node(x, y);
+  const std::uint32_t quad[4] = {3, 4, 0, 1}, triangle[3] = {1, 2, 3}, apart[4] = {5, 6, 7, 8};
   m.add_cell(quad, quad + 4, 0, kNoLeaf);
   m.add_cell(triangle, triangle + 3, 0, kNoLeaf, triangle_region);
+  m.add_cell(apart, apart + 4, 0, kNoLeaf);
   m.region_label = {0, 1};
   return m;
 }
 
+// The worst corner sine of the pentagon's two cells.
 double worst_corner(const Mesh& m) {
   double worst = 1;
-  for (std::size_t c = 0; c < m.num_cells(); ++c) worst = std::min(worst, worst_corner_sine(m.xy.data(), m.cell_begin(c), m.cell_size(c)));
+  for (std::size_t c = 0; c < 2; ++c) worst = std::min(worst, worst_corner_sine(m.xy.data(), m.cell_begin(c), m.cell_size(c)));
   return worst;
 }
 
@@ -116,13 +123,22 @@ TEST(RecutQuadTrianglePairs, CutsThePentagonWhereItsWorstCornerIsBest) {
   EXPECT_LT(worst_corner(m), 0.44);
   EXPECT_EQ(recut_quad_triangle_pairs(m, 0.75), 1u);
   EXPECT_GT(worst_corner(m), 0.66);
-  ASSERT_EQ(m.num_cells(), 2u);
+  ASSERT_EQ(m.num_cells(), 3u);
   EXPECT_EQ(m.cell_size(0), 4u);
   EXPECT_EQ(m.cell_size(1), 3u);
   EXPECT_GE(worst_corner_sine(m.xy.data(), m.cell_begin(0), 4), 0.75);
   EXPECT_TRUE(check_mesh(m).valid()) << check_mesh(m).problems();
-  // The same outline: five boundary edges, the pentagon's.
-  EXPECT_EQ(check_mesh(m).boundary_edges, 5u);
+  // The same outlines: the pentagon's five edges, the parallelogram's four.
+  EXPECT_EQ(check_mesh(m).boundary_edges, 9u);
+}
+
+TEST(RecutQuadTrianglePairs, KeepsTheBandsWorstQuad) {
+  // Without the parallelogram the pentagon's quad (0.91) is the band's worst: the cut would
+  // lower it to 0.80, and is not made.
+  Mesh m = badly_cut_pentagon();
+  keep_cells(m, [](std::size_t c) { return c < 2; }, [](std::uint32_t n) { return n; }, [&m](std::size_t c) { return m.cell_region[c]; });
+  ASSERT_EQ(m.num_cells(), 2u);
+  EXPECT_EQ(recut_quad_triangle_pairs(m, 0.75), 0u);
 }
 
 TEST(RecutQuadTrianglePairs, KeepsAKeptEdgeAndAnInterface) {

@@ -507,7 +507,8 @@ struct Band {
     }
 
     // Faces of the selected regions with an angle below the bound, except where that angle is
-    // between two constraints (an input corner no refinement can open) or an edge is too short.
+    // between two constraints (an input corner no refinement can open) or an edge is too short
+    // (those go to too_short_, for split_long_leg alone).
     std::vector<std::array<Vertex_handle, 3>> bad_triangles() {
       const std::vector<char> selected = selected_regions(cdt_, request_);
       std::vector<std::array<Vertex_handle, 3>> bad;

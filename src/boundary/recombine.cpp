@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <tuple>
 
 namespace mixquad {
@@ -178,11 +179,16 @@ std::size_t recombine_band(Mesh& mesh, const RecombineRules& rules, const KeptEd
 
 namespace {
 
-// The worst corner of a quad and a triangle: the smallest sine of their corners, a corner far
-// from 90 degrees either way (a triangle's is its smallest angle's; a quad's is its scaled
-// Jacobian).
-double pair_score(const double* xy, const std::uint32_t* quad, const std::uint32_t* triangle) {
-  return std::min(worst_corner_sine(xy, quad, 4), worst_corner_sine(xy, triangle, 3));
+// The worst corner sines of a quad and a triangle (a quad's is its scaled Jacobian; a
+// triangle's is its smallest angle's); the pair's score is the smaller, a corner far from 90
+// degrees either way.
+struct PairSines {
+  double quad, triangle;
+  double score() const { return std::min(quad, triangle); }
+};
+
+PairSines pair_sines(const double* xy, const std::uint32_t* quad, const std::uint32_t* triangle) {
+  return {worst_corner_sine(xy, quad, 4), worst_corner_sine(xy, triangle, 3)};
 }
 
 // A cut may lower a quad's scaled Jacobian down to this or to the band's worst quad, whichever
@@ -220,14 +226,13 @@ BandExtremes band_extremes(const Mesh& mesh) {
 
 // Whether a cut meets the mixed mode's target floors: the quad's scaled Jacobian, the
 // triangle's smallest angle.
-bool within_target(const double* xy, const std::uint32_t* quad, const std::uint32_t* triangle) {
+bool within_target(const PairSines& sines) {
   static const double triangle_floor = std::sin(kMixedTargetFloors.min_angle_deg * M_PI / 180);
-  return worst_corner_sine(xy, quad, 4) >= kMixedTargetFloors.min_quad_jacobian &&
-         worst_corner_sine(xy, triangle, 3) >= triangle_floor;
+  return sines.quad >= kMixedTargetFloors.min_quad_jacobian && sines.triangle >= triangle_floor;
 }
 
 // A band quad and a band triangle of one region that share an edge which need not stay, with
-// their pair_score.
+// their score (PairSines::score).
 struct QuadTrianglePair {
   double score;
   std::uint32_t quad, triangle;
@@ -244,24 +249,25 @@ std::vector<QuadTrianglePair> quad_triangle_pairs(const Mesh& mesh, double below
     if (mesh.cell_size(quad) == 3) std::swap(quad, triangle);
     if (mesh.cell_size(quad) != 4 || mesh.cell_size(triangle) != 3) continue;
     if (mesh.cell_region[quad] != mesh.cell_region[triangle] || (kept && kept(e.nodes[0], e.nodes[1]))) continue;
-    const double score = pair_score(mesh.xy.data(), mesh.cell_begin(quad), mesh.cell_begin(triangle));
-    if (score < below) pairs.push_back({score, quad, triangle, worst_corner_sine(mesh.xy.data(), mesh.cell_begin(quad), 4)});
+    const PairSines sines = pair_sines(mesh.xy.data(), mesh.cell_begin(quad), mesh.cell_begin(triangle));
+    if (sines.score() < below) pairs.push_back({sines.score(), quad, triangle, sines.quad});
   }
   std::sort(pairs.begin(), pairs.end());
   return pairs;
 }
 
 // The pentagon the quad and the triangle make, counter-clockwise: the quad's nodes from the end
-// of the shared edge round to its start, then the triangle's third node.
-std::array<std::uint32_t, 5> pentagon(const Mesh& mesh, std::uint32_t quad, std::uint32_t triangle) {
+// of the shared edge round to its start, then the triangle's third node (none if the triangle
+// does not walk a quad edge the other way).
+std::optional<std::array<std::uint32_t, 5>> pentagon(const Mesh& mesh, std::uint32_t quad, std::uint32_t triangle) {
   const std::uint32_t* q = mesh.cell_begin(quad);
   const std::uint32_t* t = mesh.cell_begin(triangle);
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 3; ++j)
       // The triangle walks the quad's edge q[i] -> q[i + 1] the other way.
       if (t[j] == q[(i + 1) % 4] && t[(j + 1) % 3] == q[i])
-        return {q[(i + 1) % 4], q[(i + 2) % 4], q[(i + 3) % 4], q[i], t[(j + 2) % 3]};
-  return {kNoLeaf, 0, 0, 0, 0};  // not reached: the pair shares an edge
+        return std::array<std::uint32_t, 5>{q[(i + 1) % 4], q[(i + 2) % 4], q[(i + 3) % 4], q[i], t[(j + 2) % 3]};
+  return std::nullopt;
 }
 
 // The pentagon's cut k is the triangle p[k], p[k+1], p[k+2] and the quad p[k+2], p[k+3], p[k+4],
@@ -275,10 +281,10 @@ int best_cut(const double* xy, const std::array<std::uint32_t, 5>& p, const Quad
   for (int k = 0; k < 5; ++k) {
     const std::uint32_t triangle[3] = {p[k], p[(k + 1) % 5], p[(k + 2) % 5]};
     const std::uint32_t quad[4] = {p[(k + 2) % 5], p[(k + 3) % 5], p[(k + 4) % 5], p[k]};
-    const double score = pair_score(xy, quad, triangle);
-    if (score > best + 1e-9 && within_target(xy, quad, triangle) && worst_corner_sine(xy, quad, 4) >= quad_floor &&
+    const PairSines sines = pair_sines(xy, quad, triangle);
+    if (sines.score() > best + 1e-9 && within_target(sines) && sines.quad >= quad_floor &&
         std::max(largest_corner_deg(xy, quad, 4), largest_corner_deg(xy, triangle, 3)) <= band.largest_corner_deg)
-      best = score, cut = k;
+      best = sines.score(), cut = k;
   }
   return cut;
 }
@@ -294,9 +300,10 @@ std::size_t recut_quad_triangle_pairs(Mesh& mesh, double below, const KeptEdge& 
     std::size_t recut_this_pass = 0;
     for (const QuadTrianglePair& pair : quad_triangle_pairs(mesh, below, kept)) {
       if (changed[pair.quad] || changed[pair.triangle]) continue;
-      const std::array<std::uint32_t, 5> p = pentagon(mesh, pair.quad, pair.triangle);
-      const int k = p[0] == kNoLeaf ? -1 : best_cut(mesh.xy.data(), p, pair, band);
+      const std::optional<std::array<std::uint32_t, 5>> five = pentagon(mesh, pair.quad, pair.triangle);
+      const int k = five ? best_cut(mesh.xy.data(), *five, pair, band) : -1;
       if (k < 0) continue;
+      const std::array<std::uint32_t, 5>& p = *five;
       std::uint32_t* quad = mesh.cell_node.data() + mesh.cell_offset[pair.quad];
       std::uint32_t* triangle = mesh.cell_node.data() + mesh.cell_offset[pair.triangle];
       for (int i = 0; i < 3; ++i) triangle[i] = p[(k + i) % 5];

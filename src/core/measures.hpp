@@ -45,11 +45,14 @@ inline double polygon_signed_area(const double* xy, const std::uint32_t* nodes, 
 
 inline double distance(const Point2& a, const Point2& b) { return std::hypot(b.x - a.x, b.y - a.y); }
 
-// The distance from p to the segment a-b (to a where the segment has no length).
+// The distance from p to the segment a-b (to a where the segment has no length), measured from
+// a: near a at a large offset p - a is exact, where the foot point a + t (b - a) would round to
+// the offset's ulp and put a point on the segment up to an ulp off it.
 inline double distance_to_segment(const Point2& p, const Point2& a, const Point2& b) {
   const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-  const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+  const double wx = p.x - a.x, wy = p.y - a.y;
+  const double t = len2 > 0 ? std::clamp((wx * dx + wy * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(wx - t * dx, wy - t * dy);
 }
 
 // The signed sine of the corner at o of a counter-clockwise cell: positive for a convex corner,

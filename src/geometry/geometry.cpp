@@ -37,7 +37,8 @@ std::unique_ptr<Geometry> make_geometry(const InputPolylines& input, Kernel kern
 
 std::uint32_t Geometry::measure_min_separation() {
   Boundary& b = boundary_;
-  const double reach = 1e-6 * std::hypot(b.xmax - b.xmin, b.ymax - b.ymin);
+  // At least the ulp and a half make_geometry refuses, however small the shape beside its offset.
+  const double reach = std::max(1e-6 * std::hypot(b.xmax - b.xmin, b.ymax - b.ymin), 2 * b.coordinate_ulp());
   std::vector<std::uint32_t> near;
   std::uint32_t nearest = std::numeric_limits<std::uint32_t>::max();
   for (std::uint32_t v = 0; v < b.points.size(); ++v) {

@@ -61,21 +61,32 @@ struct SmoothingState {
   std::vector<char> pinned_corner;
 };
 
+// The smallest corner sine of cell c's k corners, the pinned ones (below) aside: inlined with a
+// constant k for triangles and quads, smoothing's hot loop runs without a modulo per corner.
+double worst_smoothing_sine(const Mesh& m, const SmoothingState& st, std::size_t c, std::size_t k) {
+  const std::uint32_t* n = m.cell_begin(c);
+  const std::uint32_t first = m.cell_offset[c];
+  double worst = 1.0;
+  for (std::size_t i = 0; i < k; ++i) {
+    const std::size_t next = i + 1 == k ? 0 : i + 1, prev = i == 0 ? k - 1 : i - 1;
+    const double sine = corner_sine(&m.xy[2 * n[i]], &m.xy[2 * n[next]], &m.xy[2 * n[prev]]);
+    if (st.pinned_corner[first + i] && sine >= st.start_sine[first + i]) continue;
+    worst = std::min(worst, sine);
+  }
+  return worst;
+}
+
 // A cell's quality as smoothing sees it: its worst corner sine (triangles scaled as in
 // scaled_jacobian), but a pinned corner counts only once moves made it worse than it began. A
 // pinned corner is sharp (its sine below kSharpSine), at a fixed node, and both its edges go
 // to nodes that stay on the input: along the input's own edges, so no move opens it, and
 // counting it would stop every node around it from improving the rest of its cells.
 double smoothing_quality(const Mesh& m, const SmoothingState& st, std::size_t c) {
-  const std::uint32_t* n = m.cell_begin(c);
-  const std::size_t k = m.cell_size(c);
-  double worst = 1.0;
-  for (std::size_t i = 0; i < k; ++i) {
-    const double sine = corner_sine(&m.xy[2 * n[i]], &m.xy[2 * n[(i + 1) % k]], &m.xy[2 * n[(i + k - 1) % k]]);
-    if (st.pinned_corner[m.cell_offset[c] + i] && sine >= st.start_sine[m.cell_offset[c] + i]) continue;
-    worst = std::min(worst, sine);
+  switch (m.cell_size(c)) {
+    case 3: return worst_smoothing_sine(m, st, c, 3) * kOneOverSin60;
+    case 4: return worst_smoothing_sine(m, st, c, 4);
+    default: return worst_smoothing_sine(m, st, c, m.cell_size(c));
   }
-  return k == 3 ? worst * kOneOverSin60 : worst;
 }
 
 double worst_around(const SmoothingState& st, std::uint32_t n) {
@@ -104,16 +115,22 @@ double shortest_edge_at(const Mesh& m, const NodeCells& nc, std::uint32_t n) {
 // below the quality floor it was above (fixing the worst cell must not break a good one). The new
 // qualities are left in st.trial.
 bool improves(const Mesh& m, SmoothingState& st, std::uint32_t n, double worst_before) {
-  double worst = 1.0;
-  st.trial.clear();
-  for (std::uint32_t i = st.nc.offset[n]; i < st.nc.offset[n + 1]; ++i) {
+  const std::uint32_t begin = st.nc.offset[n], end = st.nc.offset[n + 1];
+  st.trial.resize(end - begin);
+  auto acceptable = [&](std::uint32_t i) {
     const std::uint32_t c = st.nc.cell[i];
     const double q = smoothing_quality(m, st, c);
-    if (q < std::min(st.quality[c], kFloor)) return false;
-    worst = std::min(worst, q);
-    st.trial.push_back(q);
-  }
-  return worst > worst_before + kMinGain && shortest_edge_at(m, st.nc, n) >= kMinEdgeRatio * st.start_edge[n];
+    st.trial[i - begin] = q;
+    return q > worst_before + kMinGain && q >= std::min(st.quality[c], kFloor);
+  };
+  // The cell that was worst is scored first: a trial that fails mostly fails there.
+  std::uint32_t first = begin;
+  for (std::uint32_t i = begin + 1; i < end; ++i)
+    if (st.quality[st.nc.cell[i]] < st.quality[st.nc.cell[first]]) first = i;
+  if (!acceptable(first)) return false;
+  for (std::uint32_t i = begin; i < end; ++i)
+    if (i != first && !acceptable(i)) return false;
+  return shortest_edge_at(m, st.nc, n) >= kMinEdgeRatio * st.start_edge[n];
 }
 
 // The average of the centroids of the cells around n.

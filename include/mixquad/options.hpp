@@ -79,8 +79,13 @@ struct BoundaryFitOptions {
   // A projected point closer than this fraction of the cell size to an input vertex or to
   // another projected point on the same segment is dropped (the other point serves).
   double snap_fraction = 0.3;
-  // The band's triangles are refined (bounded Delaunay refinement) up to this smallest angle.
+  // The band's triangles are refined (bounded Delaunay refinement) up to this smallest angle,
+  // then towards the goal angle with half the budget again, and to this one once more. The
+  // goal's 25 degrees give the smoothing and recombination better triangles (the rotor at -s 6:
+  // min angle 29.0 -> 35.6 degrees, 5 % more elements); alone, its budget ran out on a spiral
+  // at -s 1, leaving triangles of 8 degrees.
   double refine_angle_deg = 20.0;
+  double refine_angle_goal_deg = 25.0;
   // Triangulate the band with exact constructions (Epeck) whatever the kernel. Off, it follows
   // the kernel, and a mesh whose band fails the check is made again with exact constructions.
   bool exact_constructions = false;

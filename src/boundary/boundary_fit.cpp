@@ -183,6 +183,7 @@ FittedMesh fit_boundary(ConformingMesh&& conforming, const Quadtree& tree, const
   };
   refinement.local_size = [&](const Point2& p) { return local_cell_size(tree, p); };
   refinement.min_angle_deg = options.refine_angle_deg;
+  refinement.goal_angle_deg = options.refine_angle_goal_deg;
   refinement.min_edge_length = std::ldexp(tree.lattice.root_size, -tree.max_level()) / 8;
   // Refinement adds under a tenth of the band's points where it converges (glyph A 1.4 %, the
   // 100k circle 8.7 %); half is reached where it cannot win (needles far narrower than their

@@ -199,18 +199,26 @@ constexpr double kGoodQuad = 0.75;
 // The band's worst quad corner sine and largest corner (degrees), which cuts keep to.
 struct BandExtremes {
   double worst_quad_sine = 1.0;
+  double smallest_corner_deg = 180.0;
   double largest_corner_deg = 0.0;
 };
 
-double largest_corner_deg(const double* xy, const std::uint32_t* nodes, std::size_t n) {
-  double largest = 0;
+// The smallest and the largest corner of the polygon nodes[0..n), in degrees.
+struct CornerRange {
+  double smallest = 180.0, largest = 0.0;
+};
+
+CornerRange corner_range_deg(const double* xy, const std::uint32_t* nodes, std::size_t n) {
+  CornerRange range;
   for (std::size_t i = 0; i < n; ++i) {
     const double* o = &xy[2 * nodes[i]];
     const double* a = &xy[2 * nodes[(i + 1) % n]];
     const double* b = &xy[2 * nodes[(i + n - 1) % n]];
-    largest = std::max(largest, corner_angle_deg(Point2{o[0], o[1]}, Point2{a[0], a[1]}, Point2{b[0], b[1]}));
+    const double angle = corner_angle_deg(Point2{o[0], o[1]}, Point2{a[0], a[1]}, Point2{b[0], b[1]});
+    range.smallest = std::min(range.smallest, angle);
+    range.largest = std::max(range.largest, angle);
   }
-  return largest;
+  return range;
 }
 
 BandExtremes band_extremes(const Mesh& mesh) {
@@ -219,7 +227,9 @@ BandExtremes band_extremes(const Mesh& mesh) {
     if (mesh.cell_leaf[c] != kNoLeaf) continue;
     const std::size_t n = mesh.cell_size(c);
     if (n == 4) e.worst_quad_sine = std::min(e.worst_quad_sine, worst_corner_sine(mesh.xy.data(), mesh.cell_begin(c), 4));
-    e.largest_corner_deg = std::max(e.largest_corner_deg, largest_corner_deg(mesh.xy.data(), mesh.cell_begin(c), n));
+    const CornerRange corners = corner_range_deg(mesh.xy.data(), mesh.cell_begin(c), n);
+    e.smallest_corner_deg = std::min(e.smallest_corner_deg, corners.smallest);
+    e.largest_corner_deg = std::max(e.largest_corner_deg, corners.largest);
   }
   return e;
 }
@@ -283,7 +293,7 @@ int best_cut(const double* xy, const std::array<std::uint32_t, 5>& p, const Quad
     const std::uint32_t quad[4] = {p[(k + 2) % 5], p[(k + 3) % 5], p[(k + 4) % 5], p[k]};
     const PairSines sines = pair_sines(xy, quad, triangle);
     if (sines.score() > best + 1e-9 && within_target(sines) && sines.quad >= quad_floor &&
-        std::max(largest_corner_deg(xy, quad, 4), largest_corner_deg(xy, triangle, 3)) <= band.largest_corner_deg)
+        std::max(corner_range_deg(xy, quad, 4).largest, corner_range_deg(xy, triangle, 3).largest) <= band.largest_corner_deg)
       best = sines.score(), cut = k;
   }
   return cut;
@@ -315,6 +325,60 @@ std::size_t recut_quad_triangle_pairs(Mesh& mesh, double below, const KeptEdge& 
     if (recut_this_pass == 0) break;
   }
   return recut;
+}
+
+namespace {
+
+// A band quad with a corner outside [45, 135] degrees (its scaled Jacobian under sin 45) is
+// cut into two triangles along a diagonal where both triangles have every corner at least this
+// and at least the band's smallest (degrees).
+constexpr double kPoorQuadSine = 0.70710678118654746;
+constexpr double kSplitTriangleFloorDeg = 40.0;
+
+// The diagonal (0: nodes 0-2, 1: nodes 1-3) whose two triangles' smallest corner is larger,
+// and that corner.
+std::pair<int, double> best_diagonal(const double* xy, const std::uint32_t* q) {
+  double smallest[2];
+  for (int d = 0; d < 2; ++d) {
+    const std::uint32_t first[3] = {q[d], q[d + 1], q[(d + 2) % 4]};
+    const std::uint32_t second[3] = {q[(d + 2) % 4], q[(d + 3) % 4], q[d]};
+    smallest[d] = std::min(corner_range_deg(xy, first, 3).smallest, corner_range_deg(xy, second, 3).smallest);
+  }
+  return smallest[1] > smallest[0] ? std::pair<int, double>{1, smallest[1]} : std::pair<int, double>{0, smallest[0]};
+}
+
+}  // namespace
+
+std::size_t split_poor_quads(Mesh& mesh) {
+  const BandExtremes band = band_extremes(mesh);
+  const double floor = std::max(kSplitTriangleFloorDeg, band.smallest_corner_deg);
+  std::vector<char> split(mesh.num_cells(), 0);
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<std::uint32_t> triangle_cell;  // the quad each came from
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    if (mesh.cell_leaf[c] != kNoLeaf || mesh.cell_size(c) != 4) continue;
+    const std::uint32_t* q = mesh.cell_begin(c);
+    if (worst_corner_sine(mesh.xy.data(), q, 4) >= kPoorQuadSine) continue;
+    const auto [d, smallest] = best_diagonal(mesh.xy.data(), q);
+    if (smallest < floor) continue;
+    split[c] = 1;
+    triangles.push_back({q[d], q[d + 1], q[(d + 2) % 4]});
+    triangles.push_back({q[(d + 2) % 4], q[(d + 3) % 4], q[d]});
+    triangle_cell.insert(triangle_cell.end(), 2, static_cast<std::uint32_t>(c));
+  }
+  if (triangles.empty()) return 0;
+  std::vector<std::uint8_t> level(triangles.size());
+  std::vector<std::uint32_t> region(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    level[t] = mesh.cell_level[triangle_cell[t]];
+    region[t] = mesh.cell_region[triangle_cell[t]];
+  }
+  keep_cells(
+      mesh, [&](std::size_t c) { return !split[c]; }, [](std::uint32_t n) { return n; },
+      [&mesh](std::size_t c) { return mesh.cell_region[c]; });
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    mesh.add_cell(triangles[t].begin(), triangles[t].end(), level[t], kNoLeaf, region[t]);
+  return triangles.size() / 2;
 }
 
 }  // namespace mixquad

@@ -464,22 +464,38 @@ struct Band {
       std::sort(frozen_.begin(), frozen_.end());
     }
 
+    // Refines to the request's angle, then, unless that took the whole budget (a needle no
+    // point can fix), towards its goal angle with half the budget again, and to the request's
+    // angle once more with the other half: the goal's last points may leave small angles
+    // around them that the budget cut off before they were refined.
     void run() {
+      const std::size_t used = refine_to(request_.min_angle_deg, request_.max_points);
+      if (used >= request_.max_points || request_.goal_angle_deg <= request_.min_angle_deg) return;
+      refine_to(request_.goal_angle_deg, request_.max_points / 2);
+      refine_to(request_.min_angle_deg, request_.max_points / 2);
+    }
+
+   private:
+    // Refines the triangles with an angle below min_angle_deg, adding at most `budget` points;
+    // returns how many it added.
+    std::size_t refine_to(double min_angle_deg, std::size_t budget) {
+      min_angle_deg_ = min_angle_deg;
+      failed_.clear();
       std::size_t added = 0;
       // Triangles that failed are passed over until a pass adds nothing; then one pass tries
       // every bad triangle again, and only a full pass that adds nothing ends refinement.
       bool full_pass = false;
-      for (int pass = 0; pass < kMaxPasses && added < request_.max_points; ++pass) {
+      for (int pass = 0; pass < kMaxPasses && added < budget; ++pass) {
         too_short_.clear();
         const std::vector<std::array<Vertex_handle, 3>> bad = bad_triangles();
         std::size_t added_this_pass = 0;
         for (const auto& t : too_short_) {
-          if (added >= request_.max_points) break;
+          if (added >= budget) break;
           Face_handle f;
           if (cdt_.is_face(t[0], t[1], t[2], f) && split_long_leg(f)) ++added, ++added_this_pass;
         }
         for (const auto& t : bad) {
-          if (added >= request_.max_points) break;
+          if (added >= budget) break;
           const Triple key = sorted_triple(t);
           if (!full_pass && failed_.count(key)) continue;
           Face_handle f;
@@ -490,9 +506,9 @@ struct Band {
         if (added_this_pass == 0 && full_pass) break;
         full_pass = added_this_pass == 0;
       }
+      return added;
     }
 
-   private:
     using Pair = std::pair<const void*, const void*>;
     using Triple = std::array<const void*, 3>;
     static Triple sorted_triple(const std::array<Vertex_handle, 3>& t) {
@@ -524,13 +540,34 @@ struct Band {
           if (a < worst_angle) worst_angle = a, worst = i;
           shortest = std::min(shortest, std::hypot(p[(i + 1) % 3].x - p[i].x, p[(i + 1) % 3].y - p[i].y));
         }
-        if (worst_angle >= request_.min_angle_deg) continue;
+        if (worst_angle >= min_angle_deg_) continue;
         // The edges at the worst corner are f's edges opposite the two other vertices.
         if (f->is_constrained((worst + 1) % 3) && f->is_constrained((worst + 2) % 3)) continue;
+        if (worst_angle >= request_.min_angle_deg && pairs_into_rectangle(f)) continue;
         if (shortest >= request_.min_edge_length) bad.push_back({f->vertex(0), f->vertex(1), f->vertex(2)});
         else too_short_.push_back({f->vertex(0), f->vertex(1), f->vertex(2)});
       }
       return bad;
+    }
+
+    // Whether f and a neighbour of its region across an edge that need not stay make a nearly
+    // rectangular quad (every corner within [80, 100] degrees). Above the request's angle,
+    // refining such a triangle towards the goal only spoils the quad recombination makes of it
+    // (the halves of a band's long rectangles: a comb's teeth lost 13 % of their quads);
+    // the pairs of less regular quads gain from it (the rotor's min angle, 29 -> 35 degrees).
+    bool pairs_into_rectangle(Face_handle f) const {
+      constexpr double kRectangleSine = 0.98480775301220802;  // sin 80 degrees
+      for (int i = 0; i < 3; ++i) {
+        const Face_handle g = f->neighbor(i);
+        if (f->is_constrained(i) || cdt_.is_infinite(g) || g->info().id != f->info().id) continue;
+        const Vertex_handle quad[4] = {f->vertex(i), f->vertex((i + 1) % 3), cdt_.mirror_vertex(f, i), f->vertex((i + 2) % 3)};
+        double xy[4][2];
+        for (int k = 0; k < 4; ++k) xy[k][0] = position(quad[k]).x, xy[k][1] = position(quad[k]).y;
+        double worst = 1.0;
+        for (int k = 0; k < 4; ++k) worst = std::min(worst, corner_sine(xy[k], xy[(k + 1) % 4], xy[(k + 3) % 4]));
+        if (worst >= kRectangleSine) return true;
+      }
+      return false;
     }
 
     // Where f is the triangle of an input corner (its two edges at a vertex constrained, the
@@ -658,6 +695,7 @@ struct Band {
     // Triangles (by their vertices) whose refinement failed (a needle's band has tens of
     // thousands that no point can fix, where a pass adds a handful of points elsewhere).
     std::set<Triple> failed_;
+    double min_angle_deg_ = 0;  // the angle refine_to refines to
     std::vector<std::array<Vertex_handle, 3>> too_short_;  // this pass's small-angle triangles with an edge too short to refine
     mutable std::vector<Face_handle> conflicts_;  // scratch
   };

@@ -43,6 +43,8 @@ struct RefinementRequest {
   // splits, gap openings): constructed points keep clear of other walls. Empty: anywhere.
   std::function<bool(const Point2&, const std::array<std::uint32_t, 2>&)> may_place_on_constraint;
   double min_angle_deg = 20.0;
+  // Then refined towards this angle with half the budget again (none where it is not larger).
+  double goal_angle_deg = 0.0;
   double min_edge_length = 0.0;  // triangles with a shorter edge are left as they are
   std::size_t max_points = 0;    // budget of added points
 };

@@ -242,7 +242,10 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
            kMixedFinalSearchBelow, fitted.may_slide_to);
     // After the smoothing, so that no pair it leaves comes out worse (before it, the smoothing
     // gained more on some meshes and lost on others).
-    if (!options.all_quad) recut_quad_triangle_pairs(fitted.mesh, kRecutBelow, constraint_edges(fitted.mesh, geometry));
+    if (!options.all_quad) {
+      recut_quad_triangle_pairs(fitted.mesh, kRecutBelow, constraint_edges(fitted.mesh, geometry));
+      split_poor_quads(fitted.mesh);
+    }
     clock.lap("smooth");
     if (options.all_quad) {
       clock.begin("split into quads");

@@ -11,6 +11,7 @@
 #include "mesh/keep_cells.hpp"
 #include "geometry/constrained_triangulation.hpp"
 #include "mixquad/mesh_check.hpp"
+#include "mixquad/quality.hpp"
 #include "smooth/smooth.hpp"
 
 namespace mixquad {
@@ -147,6 +148,51 @@ TEST(RecutQuadTrianglePairs, KeepsAKeptEdgeAndAnInterface) {
   EXPECT_EQ(recut_quad_triangle_pairs(kept, 0.75, [](std::uint32_t a, std::uint32_t b) { return std::min(a, b) == 1 && std::max(a, b) == 3; }), 0u);
   Mesh interface = badly_cut_pentagon(1);
   EXPECT_EQ(recut_quad_triangle_pairs(interface, 0.75), 0u);
+}
+
+// A band kite with corners of 90 (bottom), 65, 140 (top) and 65 degrees, and apart from it a
+// band triangle whose smallest corner is `triangle_smallest_deg` (an isosceles triangle).
+Mesh kite_beside_triangle(double triangle_smallest_deg) {
+  Mesh m;
+  const double top = 1 + 1 / std::tan(70 * M_PI / 180);
+  for (const auto& [x, y] : {std::pair{0.0, 0.0}, {1.0, 1.0}, {0.0, top}, {-1.0, 1.0}}) m.add_node(x, y);
+  const double half = triangle_smallest_deg * M_PI / 360;  // the apex corner is the smallest
+  for (const auto& [x, y] : {std::pair{10.0, 0.0}, {10 + 2 * std::sin(half), 0.0}, {10 + std::sin(half), std::cos(half)}})
+    m.add_node(x, y);
+  const std::uint32_t kite[4] = {0, 1, 2, 3}, triangle[3] = {4, 5, 6};
+  m.add_cell(kite, kite + 4, 0, kNoLeaf);
+  m.add_cell(triangle, triangle + 3, 0, kNoLeaf);
+  m.region_label = {0};
+  return m;
+}
+
+TEST(SplitPoorQuads, CutsAQuadOutsideFortyFiveToOneThirtyFiveIntoGoodTriangles) {
+  // Along the diagonal through the 140-degree corner: triangles of 45, 65 and 70 degrees.
+  Mesh m = kite_beside_triangle(41);
+  EXPECT_NEAR(quality_report(m).max_angle, 140, 1e-9);
+  EXPECT_EQ(split_poor_quads(m), 1u);
+  ASSERT_EQ(m.num_cells(), 3u);
+  for (std::size_t c = 0; c < 3; ++c) {
+    EXPECT_EQ(m.cell_size(c), 3u);
+    EXPECT_GE(cell_min_angle_deg(m, c), 41 - 1e-9);
+  }
+  EXPECT_NEAR(quality_report(m).max_angle, 70, 1e-9);  // the kite's top corner, halved
+  EXPECT_TRUE(check_mesh(m).valid()) << check_mesh(m).problems();
+  EXPECT_EQ(check_mesh(m).boundary_edges, 7u);  // the kite's four edges, the triangle's three
+}
+
+TEST(SplitPoorQuads, KeepsTheBandsSmallestAngleAndGoodQuads) {
+  // The kite's triangles would have a 45-degree corner, below the band's smallest (50).
+  Mesh sharp = kite_beside_triangle(50);
+  EXPECT_EQ(split_poor_quads(sharp), 0u);
+  EXPECT_EQ(sharp.cell_size(0), 4u);
+  // A square is left a quad.
+  Mesh square;
+  for (const auto& [x, y] : {std::pair{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {0.0, 1.0}}) square.add_node(x, y);
+  const std::uint32_t q[4] = {0, 1, 2, 3};
+  square.add_cell(q, q + 4, 0, kNoLeaf);
+  square.region_label = {0};
+  EXPECT_EQ(split_poor_quads(square), 0u);
 }
 
 // A 6x6 grid of quads over [0,6]^2, interior nodes jittered; the bottom row's inner nodes

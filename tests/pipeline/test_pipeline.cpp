@@ -196,7 +196,7 @@ TEST(Pipeline, AFailedBandIsMadeAgainWithExactConstructions) {
 }
 
 // Options::band reaches the band: without Delaunay refinement of the band (a floor of 0
-// degrees) glyph A's worst angle drops, and a larger core margin changes the mesh.
+// degrees, no goal) glyph A's worst angle drops, and a larger core margin changes the mesh.
 TEST(Pipeline, BandOptionsReachTheBand) {
   Options options;
   options.surface_level = 6;
@@ -209,6 +209,7 @@ TEST(Pipeline, BandOptionsReachTheBand) {
   const MeshResult standard = generate_mesh(domain, options);
   Options unrefined = options;
   unrefined.band.refine_angle_deg = 0;
+  unrefined.band.refine_angle_goal_deg = 0;
   const MeshResult plain = generate_mesh(domain, unrefined);
   EXPECT_LT(worst_angle(plain.mesh), worst_angle(standard.mesh));
   Options wide = options;

@@ -82,7 +82,7 @@ struct BoundaryFitOptions {
   // The band's triangles are refined (bounded Delaunay refinement) up to this smallest angle,
   // then towards the goal angle with half the budget again, and to this one once more. The
   // goal's 25 degrees give the smoothing and recombination better triangles (the rotor at -s 6:
-  // min angle 29.0 -> 35.6 degrees, 5 % more elements); alone, its budget ran out on a spiral
+  // min angle 29.0 -> 35.5 degrees, 4 % more elements); alone, its budget ran out on a spiral
   // at -s 1, leaving triangles of 8 degrees.
   double refine_angle_deg = 20.0;
   double refine_angle_goal_deg = 25.0;

@@ -553,7 +553,7 @@ struct Band {
     // Whether f and a neighbour of its region across an edge that need not stay make a nearly
     // rectangular quad (every corner within [80, 100] degrees). Above the request's angle,
     // refining such a triangle towards the goal only spoils the quad recombination makes of it
-    // (the halves of a band's long rectangles: a comb's teeth lost 13 % of their quads);
+    // (the halves of a band's long rectangles: a comb at -s 8 lost 13 % of its quads);
     // the pairs of less regular quads gain from it (the rotor's min angle, 29 -> 35 degrees).
     bool pairs_into_rectangle(Face_handle f) const {
       constexpr double kRectangleSine = 0.98480775301220802;  // sin 80 degrees

@@ -532,15 +532,18 @@ struct Band {
         if (!selected[f->info().id]) continue;
         Point2 p[3];
         for (int i = 0; i < 3; ++i) p[i] = position(f->vertex(i));
+        // The smallest corner is opposite the shortest edge: one angle to measure, not three
+        // (this loop runs over the whole band every pass).
         int worst = 0;
-        double worst_angle = 180;
-        double shortest = std::numeric_limits<double>::infinity();
+        double shortest2 = std::numeric_limits<double>::infinity();
         for (int i = 0; i < 3; ++i) {
-          const double a = corner_angle_deg(p[i], p[(i + 1) % 3], p[(i + 2) % 3]);
-          if (a < worst_angle) worst_angle = a, worst = i;
-          shortest = std::min(shortest, std::hypot(p[(i + 1) % 3].x - p[i].x, p[(i + 1) % 3].y - p[i].y));
+          const Point2 &a = p[(i + 1) % 3], &b = p[(i + 2) % 3];
+          const double length2 = (b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y);
+          if (length2 < shortest2) shortest2 = length2, worst = i;
         }
+        const double worst_angle = corner_angle_deg(p[worst], p[(worst + 1) % 3], p[(worst + 2) % 3]);
         if (worst_angle >= min_angle_deg_) continue;
+        const double shortest = std::sqrt(shortest2);
         // The edges at the worst corner are f's edges opposite the two other vertices.
         if (f->is_constrained((worst + 1) % 3) && f->is_constrained((worst + 2) % 3)) continue;
         if (worst_angle >= request_.min_angle_deg && pairs_into_rectangle(f)) continue;

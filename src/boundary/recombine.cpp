@@ -196,7 +196,8 @@ PairSines pair_sines(const double* xy, const std::uint32_t* quad, const std::uin
 // cells measure stays, where cutting a triangle's small angle away trades some of a good quad.
 constexpr double kGoodQuad = 0.75;
 
-// The band's worst quad corner sine and largest corner (degrees), which cuts keep to.
+// The band's worst quad corner sine and its smallest and largest corners (degrees), which cuts
+// and splits keep to.
 struct BandExtremes {
   double worst_quad_sine = 1.0;
   double smallest_corner_deg = 180.0;
@@ -352,9 +353,13 @@ std::pair<int, double> best_diagonal(const double* xy, const std::uint32_t* q) {
 std::size_t split_poor_quads(Mesh& mesh) {
   const BandExtremes band = band_extremes(mesh);
   const double floor = std::max(kSplitTriangleFloorDeg, band.smallest_corner_deg);
+  struct Half {
+    std::array<std::uint32_t, 3> nodes;
+    std::uint8_t level;
+    std::uint32_t region;
+  };
   std::vector<char> split(mesh.num_cells(), 0);
-  std::vector<std::array<std::uint32_t, 3>> triangles;
-  std::vector<std::uint32_t> triangle_cell;  // the quad each came from
+  std::vector<Half> halves;  // the split quads' triangles, with their quad's level and region
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
     if (mesh.cell_leaf[c] != kNoLeaf || mesh.cell_size(c) != 4) continue;
     const std::uint32_t* q = mesh.cell_begin(c);
@@ -362,23 +367,15 @@ std::size_t split_poor_quads(Mesh& mesh) {
     const auto [d, smallest] = best_diagonal(mesh.xy.data(), q);
     if (smallest < floor) continue;
     split[c] = 1;
-    triangles.push_back({q[d], q[d + 1], q[(d + 2) % 4]});
-    triangles.push_back({q[(d + 2) % 4], q[(d + 3) % 4], q[d]});
-    triangle_cell.insert(triangle_cell.end(), 2, static_cast<std::uint32_t>(c));
+    halves.push_back({{q[d], q[d + 1], q[(d + 2) % 4]}, mesh.cell_level[c], mesh.cell_region[c]});
+    halves.push_back({{q[(d + 2) % 4], q[(d + 3) % 4], q[d]}, mesh.cell_level[c], mesh.cell_region[c]});
   }
-  if (triangles.empty()) return 0;
-  std::vector<std::uint8_t> level(triangles.size());
-  std::vector<std::uint32_t> region(triangles.size());
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
-    level[t] = mesh.cell_level[triangle_cell[t]];
-    region[t] = mesh.cell_region[triangle_cell[t]];
-  }
+  if (halves.empty()) return 0;
   keep_cells(
       mesh, [&](std::size_t c) { return !split[c]; }, [](std::uint32_t n) { return n; },
       [&mesh](std::size_t c) { return mesh.cell_region[c]; });
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-    mesh.add_cell(triangles[t].begin(), triangles[t].end(), level[t], kNoLeaf, region[t]);
-  return triangles.size() / 2;
+  for (const Half& h : halves) mesh.add_cell(h.nodes.begin(), h.nodes.end(), h.level, kNoLeaf, h.region);
+  return halves.size() / 2;
 }
 
 }  // namespace mixquad

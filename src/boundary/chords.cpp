@@ -13,9 +13,6 @@ namespace {
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 constexpr double kHalf = 0.5;
 
-// Constructed boundary points keep this many ulps of the largest coordinate, and twice the
-// mesh checker's length tolerance, away from every other wall (Walls::clear_of_other_walls).
-constexpr double kWallClearanceUlps = 8;
 // No vertex whose own walls get the foot clearance.
 constexpr std::uint32_t kNoVertex = std::numeric_limits<std::uint32_t>::max();
 
@@ -100,8 +97,7 @@ Chords make_chords(const Boundary& b, std::vector<char> kept) {
 Walls::Walls(const Geometry& g, const Chords& chords)
     : g_(g),
       chords_(chords),
-      clearance_(std::max(kWallClearanceUlps * std::numeric_limits<double>::epsilon() * g.boundary().largest_coordinate(),
-                          2 * length_tolerance(g.boundary()))),
+      clearance_(wall_clearance(g.boundary())),
       foot_clearance_(length_tolerance(g.boundary())) {}
 
 const std::vector<std::uint32_t>& Walls::segments_near(const Point2& p, double r) const {

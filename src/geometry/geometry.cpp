@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numeric>
 #include <utility>
@@ -11,6 +12,22 @@
 #include "mixquad/io.hpp"
 
 namespace mixquad {
+
+namespace {
+
+// Boundary fitting's clearance in units of ulp_scale: between one and two ulps of the largest
+// coordinate each.
+constexpr double kClearanceUlps = 8;
+double ulp_scale(const Boundary& b) { return std::numeric_limits<double>::epsilon() * b.largest_coordinate(); }
+
+// "N.N ulps": a separation against the spacing of doubles at the input's coordinates.
+std::string in_ulps(double length, const Boundary& b) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f ulps", length / b.coordinate_ulp());
+  return text;
+}
+
+}  // namespace
 
 std::unique_ptr<Geometry> make_geometry(const InputPolylines& input, Kernel kernel,
                                         const FeatureAngles& features) {
@@ -24,21 +41,27 @@ std::unique_ptr<Geometry> make_geometry(const InputPolylines& input, Kernel kern
   // vertex): the mesh would have duplicate or hanging nodes (by meshcheck.py's one-ulp
   // tolerance, whose distances round too) whatever it did. A slit two ulps wide is meshed.
   const std::uint32_t v = g->measure_min_separation();
+  if (v == std::numeric_limits<std::uint32_t>::max()) return g;
   const Boundary& b = g->boundary();
-  if (v != std::numeric_limits<std::uint32_t>::max() && b.min_separation <= 1.5 * b.coordinate_ulp()) {
-    const std::uint32_t k = b.input_vertex[v];
-    throw InputError(input.constraint_file(k), k < input.point_line.size() ? input.point_line[k] : 0,
+  const std::uint32_t k = b.input_vertex[v];
+  const int line = k < input.point_line.size() ? input.point_line[k] : 0;
+  if (b.min_separation <= 1.5 * b.coordinate_ulp())
+    throw InputError(input.constraint_file(k), line,
                      input.vertex_name(k) +
                          " is within 1.5 ulps of a segment not its own (or of another vertex): doubles cannot keep "
                          "them apart at these coordinates");
-  }
+  if (b.min_separation < wall_clearance(b))
+    g->add_warning(input.constraint_file(k) + ":" + std::to_string(line) + ": warning: " + input.vertex_name(k) + " is " +
+                   in_ulps(b.min_separation, b) +
+                   " from a segment not its own: no node fits between them, so elements along them may be flat");
   return g;
 }
 
 std::uint32_t Geometry::measure_min_separation() {
   Boundary& b = boundary_;
-  // At least the ulp and a half make_geometry refuses, however small the shape beside its offset.
-  const double reach = std::max(1e-6 * std::hypot(b.xmax - b.xmin, b.ymax - b.ymin), 2 * b.coordinate_ulp());
+  // At least the eight ulps below which make_geometry warns (and the ulp and a half below which
+  // it refuses), however small the shape beside its offset.
+  const double reach = std::max(1e-6 * std::hypot(b.xmax - b.xmin, b.ymax - b.ymin), kClearanceUlps * ulp_scale(b));
   std::vector<std::uint32_t> near;
   std::uint32_t nearest = std::numeric_limits<std::uint32_t>::max();
   for (std::uint32_t v = 0; v < b.points.size(); ++v) {
@@ -87,6 +110,8 @@ double length_tolerance(const Boundary& b) {
   return std::max(std::min(1e-9 * std::hypot(b.xmax - b.xmin, b.ymax - b.ymin), b.min_separation / 100),
                   b.coordinate_ulp());
 }
+
+double wall_clearance(const Boundary& b) { return std::max(kClearanceUlps * ulp_scale(b), 2 * length_tolerance(b)); }
 
 namespace {
 

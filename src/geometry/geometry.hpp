@@ -110,6 +110,11 @@ inline double parameter_along(const Point2& a, const Point2& b, const Point2& p)
 // constructs twice as far from other walls.
 double length_tolerance(const Boundary& boundary);
 
+// How far from every other wall boundary fitting constructs points: eight ulps of the largest
+// coordinate, and twice the length tolerance. Walls closer than this keep only their input
+// vertices, so elements along them may be flat (make_geometry warns).
+double wall_clearance(const Boundary& boundary);
+
 struct ClosestPoint {
   Point2 point;
   std::uint32_t segment = 0;
@@ -121,6 +126,7 @@ class Geometry {
   virtual ~Geometry() = default;
   const Boundary& boundary() const { return boundary_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
+  void add_warning(std::string warning) { warnings_.push_back(std::move(warning)); }
   virtual Kernel kernel() const = 0;
   // With --verify-predicates, stages that decide on a kernel of their own (the band's
   // triangulation) count their decisions and report them here.

@@ -37,6 +37,19 @@ TEST_P(GeometryOnKernel, SquareWithHole) {
   EXPECT_TRUE(g->warnings().empty());
 }
 
+// Two squares side by side, `gap` ulps apart at x = 1025: refused within an ulp and a half,
+// meshed with a warning within boundary fitting's eight-ulp clearance (no node fits between
+// the walls there), meshed silently beyond it.
+TEST_P(GeometryOnKernel, WallsAFewUlpsApartAreWarnedOf) {
+  const double ulp = std::nextafter(1025.0, 2e3) - 1025.0;
+  auto pair = [&](double gap) { return make_input({square(1024, 1024, 1), square(1025 + gap * ulp, 1024.25, 0.5)}); };
+  EXPECT_NE(error_of(pair(1)).find("within 1.5 ulps"), std::string::npos);
+  const auto warned = build(pair(3));
+  ASSERT_EQ(warned->warnings().size(), 1u);
+  EXPECT_NE(warned->warnings()[0].find("3.0 ulps from a segment not its own"), std::string::npos) << warned->warnings()[0];
+  EXPECT_TRUE(build(pair(40))->warnings().empty());
+}
+
 TEST_P(GeometryOnKernel, ClockwiseOuterLoopIsReorientedWithAWarning) {
   auto g = build(make_input({square(0, 0, 2, true)}));
   EXPECT_DOUBLE_EQ(g->boundary().area, 4.0);

@@ -329,6 +329,28 @@ std::size_t count_hanging_nodes(const Mesh& mesh, const std::vector<std::array<s
   return hanging;
 }
 
+// The cells' faults and the unused nodes.
+void check_cells(const Mesh& mesh, MeshCheckReport& r) {
+  std::size_t degenerate = 0, inverted = 0, nonconvex = 0;
+  const auto cells = static_cast<std::int64_t>(mesh.num_cells());
+#pragma omp parallel for schedule(static) reduction(+ : degenerate, inverted, nonconvex) if (cells >= kMinParallelItems)
+  for (std::int64_t c = 0; c < cells; ++c) {
+    const auto cell = static_cast<std::size_t>(c);
+    switch (cell_fault(mesh.xy.data(), mesh.cell_begin(cell), mesh.cell_size(cell))) {
+      case CellFault::Degenerate: ++degenerate; break;
+      case CellFault::Inverted: ++inverted; break;
+      case CellFault::Nonconvex: ++nonconvex; break;
+      case CellFault::None: break;
+    }
+  }
+  r.degenerate = degenerate;
+  r.inverted = inverted;
+  r.nonconvex = nonconvex;
+  std::vector<char> used(mesh.num_nodes(), 0);
+  for (const std::uint32_t n : mesh.cell_node) used[n] = 1;
+  r.unused_nodes = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
+}
+
 }  // namespace
 
 std::string MeshCheckReport::problems() const {
@@ -367,33 +389,28 @@ MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance) {
 
 MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, MeshFindings& findings) {
   MeshCheckReport r;
-  std::size_t degenerate = 0, inverted = 0, nonconvex = 0;
-  const auto cells = static_cast<std::int64_t>(mesh.num_cells());
-#pragma omp parallel for schedule(static) reduction(+ : degenerate, inverted, nonconvex) if (cells >= kMinParallelItems)
-  for (std::int64_t c = 0; c < cells; ++c) {
-    const auto cell = static_cast<std::size_t>(c);
-    switch (cell_fault(mesh.xy.data(), mesh.cell_begin(cell), mesh.cell_size(cell))) {
-      case CellFault::Degenerate: ++degenerate; break;
-      case CellFault::Inverted: ++inverted; break;
-      case CellFault::Nonconvex: ++nonconvex; break;
-      case CellFault::None: break;
+  // Three independent parts of about equal cost on a million-element mesh: with two threads,
+  // the edges (one serial counting sort) run beside the cells and the node positions (a loop
+  // inside a section runs on its section's thread).
+  const bool large = static_cast<std::int64_t>(mesh.num_cells()) >= kMinParallelItems;
+#pragma omp parallel sections if (large)
+  {
+#pragma omp section
+    {
+      MeshEdges edges = mesh_edges(mesh);
+      r.bad_edges = edges.bad;
+      findings.boundary = std::move(edges.boundary);
+      r.boundary_edges = findings.boundary.size();
+      r.hanging_nodes = count_hanging_nodes(mesh, findings.boundary, length_tolerance);
+    }
+#pragma omp section
+    check_cells(mesh, r);
+#pragma omp section
+    {
+      findings.positions = sorted_positions(mesh);
+      r.duplicate_nodes = count_duplicates(findings.positions, length_tolerance);
     }
   }
-  r.degenerate = degenerate;
-  r.inverted = inverted;
-  r.nonconvex = nonconvex;
-  std::vector<char> used(mesh.num_nodes(), 0);
-  for (const std::uint32_t n : mesh.cell_node) used[n] = 1;
-  r.unused_nodes = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
-
-  MeshEdges edges = mesh_edges(mesh);
-  r.bad_edges = edges.bad;
-  findings.boundary = std::move(edges.boundary);
-  r.boundary_edges = findings.boundary.size();
-  r.hanging_nodes = count_hanging_nodes(mesh, findings.boundary, length_tolerance);
-
-  findings.positions = sorted_positions(mesh);
-  r.duplicate_nodes = count_duplicates(findings.positions, length_tolerance);
   return r;
 }
 

@@ -317,6 +317,31 @@ TEST(MeshCheck, ATJunctionIsAHangingNode) {
   EXPECT_NE(r.problems().find("hanging_nodes=1"), std::string::npos) << r.problems();
 }
 
+// A 200 x 200 grid (40 000 cells: the checker's parts run on threads of their own) with one
+// defect of each kind, each counted once: a lone node hanging on the bottom edge, a triangle
+// walking a top edge the way its grid cell does (three cells on it), a second node at the
+// bottom-right corner, a clockwise triangle and a quad through one node twice far away.
+TEST(MeshCheck, EachDefectOfALargeMeshIsCountedOnce) {
+  std::vector<double> lines;
+  for (int k = 0; k <= 200; ++k) lines.push_back(k);
+  MeshBuilder b;
+  b.grid(lines, lines);
+  expect_valid(check_mesh(b.mesh()));
+  b.node(0.5, 0);
+  b.cell({{199, 200}, {200, 200}, {199.5, 201}}).cell({{199, 200}, {200, 200}, {199.5, 202}});
+  b.cell_of({b.new_node(200, 0), b.node(201, 0), b.node(201, 1)});
+  b.cell({{1000, 1000}, {1000, 1001}, {1001, 1000}});
+  b.cell({{2000, 2000}, {2001, 2000}, {2000, 2000}, {2000, 2001}});
+  const MeshCheckReport r = check_mesh(b.mesh());
+  expect_fired(r, {"hanging_nodes", "unused_nodes", "bad_edges", "duplicate_nodes", "inverted", "degenerate"});
+  EXPECT_EQ(r.hanging_nodes, 1u);
+  EXPECT_EQ(r.unused_nodes, 1u);
+  EXPECT_EQ(r.bad_edges, 1u);
+  EXPECT_EQ(r.duplicate_nodes, 1u);
+  EXPECT_EQ(r.inverted, 1u);
+  EXPECT_EQ(r.degenerate, 1u);
+}
+
 // Two unit squares stacked, the top one's lower-right corner a node of its own at
 // (1, top_y): the same node as the lower square's corner (1, 1) when top_y is 1 and it is
 // shared.

@@ -20,6 +20,7 @@ add_executable(mixquad_tests
   robustness/test_robustness.cpp
   robustness/test_predicate_families.cpp
   mesh/test_mesh_check.cpp
+  mesh/test_mesh_edges.cpp
 )
 target_include_directories(mixquad_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(mixquad_tests PRIVATE mixquad GTest::gtest GTest::gtest_main)

@@ -24,7 +24,12 @@ EdgeBuckets<Entry> bucket_edges(const Mesh& mesh, const std::vector<char>* keep,
       if (keep && !(*keep)[c]) continue;
       const std::uint32_t* n = mesh.cell_begin(c);
       const std::size_t k = mesh.cell_size(c);
-      for (std::size_t prev = k - 1, i = 0; i < k; prev = i++) visit(static_cast<std::uint32_t>(c), n[prev], n[i]);
+      const auto cell = static_cast<std::uint32_t>(c);
+      if (k == 4) {  // most cells: straight code
+        visit(cell, n[3], n[0]), visit(cell, n[0], n[1]), visit(cell, n[1], n[2]), visit(cell, n[2], n[3]);
+        continue;
+      }
+      for (std::size_t prev = k - 1, i = 0; i < k; prev = i++) visit(cell, n[prev], n[i]);
     }
   };
   // Counted into start[n + 1] and summed, start[n + 1] is where bucket n ends; each entry is
@@ -55,6 +60,30 @@ void sort_bucket(Entry* first, Entry* last) {
   }
 }
 
+// Whether a bucket of two or four entries is one or two interior edges (each walked once either
+// way), which most buckets of a quad mesh are: sorted by a branchless network, a pair is one
+// edge's two directions where its second entry is its first plus one, its first even. A bucket
+// this does not settle is sorted again and walked in full.
+template <class Entry>
+bool interior_pairs(Entry* first, Entry* last) {
+  auto exchange = [](Entry& a, Entry& b) {
+    const Entry low = std::min(a, b), high = std::max(a, b);
+    a = low, b = high;
+  };
+  auto pair_is_edge = [](const Entry* p) { return (p[0] & 1) == 0 && p[1] == p[0] + 1; };
+  if (last - first == 2) {
+    exchange(first[0], first[1]);
+    return pair_is_edge(first);
+  }
+  if (last - first != 4) return false;
+  exchange(first[0], first[1]);
+  exchange(first[2], first[3]);
+  exchange(first[0], first[2]);
+  exchange(first[1], first[3]);
+  exchange(first[1], first[2]);
+  return pair_is_edge(first) & pair_is_edge(first + 2);  // sorted, the two are different edges
+}
+
 // mesh_edges with entries of type Entry, each (other node - lower node) << 1 | (the cell walks
 // lower -> other): the order of the other node, and half the memory in 32 bits.
 template <class Entry>
@@ -68,6 +97,7 @@ MeshEdges edges_with(const Mesh& mesh, const std::vector<char>* keep) {
   for (std::uint32_t lo = 0; lo + 1 < start.size(); ++lo) {
     Entry* first = entry.data() + start[lo];
     Entry* last = entry.data() + start[lo + 1];
+    if (interior_pairs(first, last)) continue;
     sort_bucket(first, last);
     for (Entry* e = first; e != last;) {
       Entry* group = e;

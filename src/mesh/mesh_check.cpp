@@ -82,19 +82,23 @@ CellFault cell_fault(const double* xy, const std::uint32_t* nodes, std::size_t k
 // x, so a bucket is about one column, which fits the cache, and comes sorted where the nodes are
 // numbered in Morton order (in a column of one x, that is the order of y): the counting sort
 // keeps the nodes' order.
-std::vector<std::pair<double, double>> sorted_positions(const Mesh& mesh) {
+// Also the largest coordinate magnitude among them (zero for none), for the duplicate tolerance.
+std::vector<std::pair<double, double>> sorted_positions(const Mesh& mesh, double& largest) {
   const std::size_t n = mesh.num_nodes();
   const double* xy = mesh.xy.data();
   auto finite = [xy](std::size_t i) { return std::isfinite(xy[2 * i]) && std::isfinite(xy[2 * i + 1]); };
-  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin;
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, largest_y = 0;
   std::size_t count = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!finite(i)) continue;
-    xmin = std::min(xmin, xy[2 * i]);
-    xmax = std::max(xmax, xy[2 * i]);
-    ++count;
+  for (std::size_t i = 0; i < n; ++i) {  // without branches (selects), which vectorises
+    const bool keep = finite(i);
+    const double x = xy[2 * i];
+    xmin = keep ? std::min(xmin, x) : xmin;
+    xmax = keep ? std::max(xmax, x) : xmax;
+    largest_y = keep ? std::max(largest_y, std::abs(xy[2 * i + 1])) : largest_y;
+    count += keep;
   }
   std::vector<std::pair<double, double>> sorted(count);
+  largest = count == 0 ? 0.0 : std::max({std::abs(xmin), std::abs(xmax), largest_y});
   if (count == 0) return sorted;
   const std::size_t buckets = count / 8 + 1;
   const double scale = xmax > xmin ? static_cast<double>(buckets) / (xmax - xmin) : 0.0;
@@ -195,10 +199,8 @@ std::size_t count_duplicates_by_grid(const std::vector<std::pair<double, double>
 }
 
 // Sorted positions within the tolerance (at least kDuplicateNodeUlps ulps of the largest
-// coordinate) of a later one (each counted once but the last of a cluster).
-std::size_t count_duplicates(const std::vector<std::pair<double, double>>& pos, double length_tolerance) {
-  double largest = 0;
-  for (const auto& [x, y] : pos) largest = std::max({largest, std::abs(x), std::abs(y)});
+// coordinate magnitude, `largest`) of a later one (each counted once but the last of a cluster).
+std::size_t count_duplicates(const std::vector<std::pair<double, double>>& pos, double largest, double length_tolerance) {
   const double tolerance = duplicate_node_tolerance(length_tolerance, largest);
   std::vector<std::uint32_t> run_start;
   for (std::size_t i = 0; i < pos.size(); ++i)
@@ -407,8 +409,9 @@ MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, MeshFindin
     check_cells(mesh, r);
 #pragma omp section
     {
-      findings.positions = sorted_positions(mesh);
-      r.duplicate_nodes = count_duplicates(findings.positions, length_tolerance);
+      double largest = 0;
+      findings.positions = sorted_positions(mesh, largest);
+      r.duplicate_nodes = count_duplicates(findings.positions, largest, length_tolerance);
     }
   }
   return r;

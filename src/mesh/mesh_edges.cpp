@@ -1,6 +1,7 @@
 #include "mesh/mesh_edges.hpp"
 
 #include <algorithm>
+#include <memory>
 
 namespace mixquad {
 
@@ -12,7 +13,7 @@ namespace {
 template <class Entry>
 struct EdgeBuckets {
   std::vector<std::uint32_t> start;
-  std::vector<Entry> entry;
+  std::unique_ptr<Entry[]> entry;  // not zeroed first: every entry is written once
 };
 
 template <class Entry, class Encode>
@@ -37,13 +38,14 @@ EdgeBuckets<Entry> bucket_edges(const Mesh& mesh, const std::vector<char>* keep,
   std::vector<std::uint32_t>& start = buckets.start;
   for_each_edge([&](std::uint32_t, std::uint32_t a, std::uint32_t b) { ++start[std::min(a, b) + 1]; });
   for (std::size_t n = 1; n < start.size(); ++n) start[n] += start[n - 1];
-  buckets.entry.resize(start.back());
+  const std::uint32_t entries = start.back();
+  buckets.entry.reset(new Entry[entries]);
   for_each_edge([&](std::uint32_t c, std::uint32_t a, std::uint32_t b) {
     buckets.entry[--start[std::min(a, b) + 1]] = encode(c, a, b);
   });
   // Bucket n went to start[n + 1]; shifting down by one puts it at start[n] again.
   std::copy(start.begin() + 1, start.end(), start.begin());
-  start.back() = static_cast<std::uint32_t>(buckets.entry.size());
+  start.back() = entries;
   return buckets;
 }
 
@@ -92,11 +94,11 @@ MeshEdges edges_with(const Mesh& mesh, const std::vector<char>* keep) {
     return static_cast<Entry>((Entry{std::max(a, b) - std::min(a, b)} << 1) | (a < b ? 1u : 0u));
   });
   const std::vector<std::uint32_t>& start = buckets.start;
-  std::vector<Entry>& entry = buckets.entry;
+  Entry* entry = buckets.entry.get();
   MeshEdges out;
   for (std::uint32_t lo = 0; lo + 1 < start.size(); ++lo) {
-    Entry* first = entry.data() + start[lo];
-    Entry* last = entry.data() + start[lo + 1];
+    Entry* first = entry + start[lo];
+    Entry* last = entry + start[lo + 1];
     if (interior_pairs(first, last)) continue;
     sort_bucket(first, last);
     for (Entry* e = first; e != last;) {
@@ -128,7 +130,7 @@ std::vector<SharedEdge> shared_edges(const Mesh& mesh, const std::vector<char>* 
   std::vector<SharedEdge> out;
   for (std::uint32_t lo = 0; lo + 1 < buckets.start.size(); ++lo) {
     const std::size_t begin = buckets.start[lo], end = buckets.start[lo + 1];
-    std::uint64_t* bucket = buckets.entry.data() + begin;  // end - begin entries (maybe none)
+    std::uint64_t* bucket = buckets.entry.get() + begin;  // end - begin entries (maybe none)
     const std::size_t n = end - begin;
     sort_bucket(bucket, bucket + n);
     auto other = [&](std::size_t k) { return bucket[k] >> 32; };

@@ -279,10 +279,8 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
     r.missing_features += !std::binary_search(findings.positions.begin(), findings.positions.end(), f);
 
   const double node_tolerance = length_tolerance(b);
-  std::vector<double> region_area(b.regions.size(), 0.0);
+  const std::vector<double>& region_area = findings.region_area;  // regions_match: the domain's regions
   for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
-    const double area = polygon_signed_area(mesh.xy.data(), mesh.cell_begin(c), mesh.cell_size(c));
-    region_area[mesh.cell_region[c]] += area;
     // Only cells at the boundary or an interface can lie outside their region: with the
     // outlines closed, on the polyline and one loop per input loop, and the areas right, a cell
     // away from them that lay outside would bring edges of its own around the region, and one
@@ -293,7 +291,9 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
     const std::size_t k = mesh.cell_size(c);
     bool at_boundary = false;
     for (std::size_t i = 0; i < k && !at_boundary; ++i) at_boundary = on_boundary[mesh.cell_begin(c)[i]];
-    if (!at_boundary || cell_thickness(mesh, c, area) <= kUnjudgedThickness * node_tolerance) continue;
+    if (!at_boundary) continue;
+    const double area = polygon_signed_area(mesh.xy.data(), mesh.cell_begin(c), k);
+    if (cell_thickness(mesh, c, area) <= kUnjudgedThickness * node_tolerance) continue;
     const Point2 centroid = cell_centroid(mesh, c);
     if (g.on_boundary(centroid) || g.region_at(centroid) != static_cast<std::int32_t>(mesh.cell_region[c])) ++r.cells_outside;
   }

@@ -42,7 +42,7 @@ constexpr std::size_t kMaxRunsSearched = 32;
 // Written without an early return, so that with k a constant (a triangle, a quad) the loops
 // unroll into straight code: a zero-length edge makes a flat corner (a turn of 0 <= 0).
 template <class Size>
-CellFault cell_fault_of(const double* xy, const std::uint32_t* nodes, Size k) {
+CellFault cell_fault_of(const double* xy, const std::uint32_t* nodes, Size k, double& area) {
   bool repeated = false;
   for (std::size_t i = 1; i < k; ++i)
     for (std::size_t j = 0; j < i; ++j) repeated |= nodes[i] == nodes[j];
@@ -63,16 +63,16 @@ CellFault cell_fault_of(const double* xy, const std::uint32_t* nodes, Size k) {
     o = b;
     in_x = out_x, in_y = out_y, in2 = out2;
   }
-  const double area = polygon_signed_area(xy, nodes, k);
+  area = polygon_signed_area(xy, nodes, k);
   if (repeated || !std::isfinite(area) || std::abs(area) <= 1e-12 * longest2 || flat_corner) return CellFault::Degenerate;
   if (area <= 0) return CellFault::Inverted;
   return k > 3 && reflex_corner ? CellFault::Nonconvex : CellFault::None;
 }
 
-CellFault cell_fault(const double* xy, const std::uint32_t* nodes, std::size_t k) {
-  if (k == 4) return cell_fault_of(xy, nodes, std::integral_constant<std::size_t, 4>{});
-  if (k == 3) return cell_fault_of(xy, nodes, std::integral_constant<std::size_t, 3>{});
-  return cell_fault_of(xy, nodes, k);
+CellFault cell_fault(const double* xy, const std::uint32_t* nodes, std::size_t k, double& area) {
+  if (k == 4) return cell_fault_of(xy, nodes, std::integral_constant<std::size_t, 4>{}, area);
+  if (k == 3) return cell_fault_of(xy, nodes, std::integral_constant<std::size_t, 3>{}, area);
+  return cell_fault_of(xy, nodes, k, area);
 }
 
 // The positions of the nodes with finite coordinates (a node with others is in a degenerate
@@ -331,25 +331,24 @@ std::size_t count_hanging_nodes(const Mesh& mesh, const std::vector<std::array<s
   return hanging;
 }
 
-// The cells' faults and the unused nodes.
-void check_cells(const Mesh& mesh, MeshCheckReport& r) {
-  std::size_t degenerate = 0, inverted = 0, nonconvex = 0;
-  const auto cells = static_cast<std::int64_t>(mesh.num_cells());
-#pragma omp parallel for schedule(static) reduction(+ : degenerate, inverted, nonconvex) if (cells >= kMinParallelItems)
-  for (std::int64_t c = 0; c < cells; ++c) {
-    const auto cell = static_cast<std::size_t>(c);
-    switch (cell_fault(mesh.xy.data(), mesh.cell_begin(cell), mesh.cell_size(cell))) {
-      case CellFault::Degenerate: ++degenerate; break;
-      case CellFault::Inverted: ++inverted; break;
-      case CellFault::Nonconvex: ++nonconvex; break;
+// The cells' faults, the unused nodes and the signed area of each region's cells (one serial
+// pass: it runs beside the other parts, and sums the areas in one order whatever the threads).
+void check_cells(const Mesh& mesh, MeshCheckReport& r, std::vector<double>& region_area) {
+  region_area.assign(mesh.region_label.size(), 0.0);
+  std::vector<char> used(mesh.num_nodes(), 0);
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    const std::uint32_t* nodes = mesh.cell_begin(c);
+    const std::size_t k = mesh.cell_size(c);
+    double area = 0;
+    switch (cell_fault(mesh.xy.data(), nodes, k, area)) {
+      case CellFault::Degenerate: ++r.degenerate; break;
+      case CellFault::Inverted: ++r.inverted; break;
+      case CellFault::Nonconvex: ++r.nonconvex; break;
       case CellFault::None: break;
     }
+    if (c < mesh.cell_region.size() && mesh.cell_region[c] < region_area.size()) region_area[mesh.cell_region[c]] += area;
+    for (std::size_t i = 0; i < k; ++i) used[nodes[i]] = 1;
   }
-  r.degenerate = degenerate;
-  r.inverted = inverted;
-  r.nonconvex = nonconvex;
-  std::vector<char> used(mesh.num_nodes(), 0);
-  for (const std::uint32_t n : mesh.cell_node) used[n] = 1;
   r.unused_nodes = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
 }
 
@@ -406,7 +405,7 @@ MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, MeshFindin
       r.hanging_nodes = count_hanging_nodes(mesh, findings.boundary, length_tolerance);
     }
 #pragma omp section
-    check_cells(mesh, r);
+    check_cells(mesh, r, findings.region_area);
 #pragma omp section
     {
       double largest = 0;

@@ -35,6 +35,7 @@ std::vector<SharedEdge> shared_edges(const Mesh& mesh, const std::vector<char>* 
 struct MeshFindings {
   std::vector<std::array<std::uint32_t, 2>> boundary;  // the edges of one cell, in its direction
   std::vector<std::pair<double, double>> positions;     // the nodes' (finite) positions, sorted
+  std::vector<double> region_area;  // per region of the mesh (region_label), its cells' signed area
 };
 MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, MeshFindings& findings);
 

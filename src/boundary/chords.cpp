@@ -23,9 +23,21 @@ std::uint32_t farthest_from(const Boundary& b, std::uint32_t v, std::uint32_t fi
   return best;
 }
 
+// A region's mesh, judged against that region alone, is held to a length tolerance of 1e-9 of
+// the region's diagonal (an ulp at least), not the domain's: a quarter of that for the loop or
+// chain of vertices [first, last), whose box lies within that of every region it bounds.
+double region_tolerance(const Boundary& b, std::uint32_t first, std::uint32_t last) {
+  Box box{b.points[first].x, b.points[first].y, b.points[first].x, b.points[first].y};
+  for (std::uint32_t v = first; v < last; ++v) {
+    box.xmin = std::min(box.xmin, b.points[v].x), box.xmax = std::max(box.xmax, b.points[v].x);
+    box.ymin = std::min(box.ymin, b.points[v].y), box.ymax = std::max(box.ymax, b.points[v].y);
+  }
+  return 0.25 * std::max(1e-9 * std::hypot(box.xmax - box.xmin, box.ymax - box.ymin), b.coordinate_ulp());
+}
+
 // Douglas-Peucker between kept vertices a and e (walking the loop from a to e).
 void keep_far_vertices(const Boundary& b, Chords& chords, std::uint32_t a, std::uint32_t e, std::uint32_t first,
-                       std::uint32_t last) {
+                       std::uint32_t last, double tolerance) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> work{{a, e}};
   while (!work.empty()) {
     const auto [u, w] = work.back();
@@ -42,7 +54,7 @@ void keep_far_vertices(const Boundary& b, Chords& chords, std::uint32_t a, std::
         far = v;
       }
     }
-    if (far == kNone || worst <= chords.tolerance) continue;
+    if (far == kNone || worst <= tolerance) continue;
     chords.kept[far] = 1;
     work.push_back({u, far});
     work.push_back({far, w});
@@ -63,6 +75,7 @@ Chords make_chords(const Boundary& b, std::vector<char> kept) {
   chords.chord.assign(b.points.size(), 0);
   chords.chord_end.assign(b.points.size(), 0);
   std::vector<char>& keep = chords.kept;
+  const bool several_regions = b.regions.size() > 1;
   for (std::uint32_t l = 0; l < b.num_loops(); ++l) {
     const std::uint32_t first = b.loop_offset[l], last = b.loop_offset[l + 1];
     // A chain's ends are features, so kept: its chords run from one to the other, with no
@@ -73,8 +86,9 @@ Chords make_chords(const Boundary& b, std::vector<char> kept) {
       if (keep[v]) anchors.push_back(v);
     if (anchors.size() < 2) anchors = {first, farthest_from(b, first, first, last)};
     for (std::uint32_t v : anchors) keep[v] = 1;
+    const double tolerance = several_regions ? std::min(chords.tolerance, region_tolerance(b, first, last)) : chords.tolerance;
     for (std::size_t i = 0; i + (closed ? 0 : 1) < anchors.size(); ++i)
-      keep_far_vertices(b, chords, anchors[i], anchors[(i + 1) % anchors.size()], first, last);
+      keep_far_vertices(b, chords, anchors[i], anchors[(i + 1) % anchors.size()], first, last, tolerance);
     std::uint32_t anchor = closed ? last - 1 : first;
     while (!keep[anchor]) --anchor;
     for (std::uint32_t v = first; v < last; ++v) {

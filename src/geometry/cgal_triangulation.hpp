@@ -547,10 +547,24 @@ struct Band {
         // The edges at the worst corner are f's edges opposite the two other vertices.
         if (f->is_constrained((worst + 1) % 3) && f->is_constrained((worst + 2) % 3)) continue;
         if (worst_angle >= request_.min_angle_deg && pairs_into_rectangle(f)) continue;
-        if (shortest >= request_.min_edge_length) bad.push_back({f->vertex(0), f->vertex(1), f->vertex(2)});
+        if (shortest >= request_.min_edge_length || whole_input_segment(f, worst))
+          bad.push_back({f->vertex(0), f->vertex(1), f->vertex(2)});
         else too_short_.push_back({f->vertex(0), f->vertex(1), f->vertex(2)});
       }
       return bad;
+    }
+
+    // Whether f's edge i is a whole segment between two explicit points (no projection split it):
+    // the input's own scale, which a triangle on it is refined at however far below the size
+    // kept to under coarse cells it lies (a spiral's short segments at -s 2), since the input
+    // has finitely many such segments.
+    bool whole_input_segment(Face_handle f, int i) const {
+      if (!f->is_constrained(i)) return false;
+      for (const Vertex_handle v : {f->vertex(Cdt::cw(i)), f->vertex(Cdt::ccw(i))}) {
+        const std::uint32_t k = v->info().value;
+        if (k >= points_.size() || points_[k].a < points_.size()) return false;
+      }
+      return true;
     }
 
     // Whether f and a neighbour of its region across an edge that need not stay make a nearly
@@ -615,9 +629,14 @@ struct Band {
       return snapped(to_c <= apex ? c : m + (c - m) * FT(apex / to_c));
     }
 
-    // Either inserts f's off-centre, or splits the constrained edge it would encroach.
+    // Either inserts f's off-centre, or splits the constrained edge it would encroach. The
+    // off-centre keeps clear of vertices and constraints by the shortest edge refinement keeps
+    // to, or by f's shortest edge where that is shorter (a whole input segment).
     bool refine(Face_handle f) {
       const Point c = off_centre(f);
+      double shortest = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < 3; ++i) shortest = std::min(shortest, edge_length(Edge(f, i)));
+      const double clearance = std::min(request_.min_edge_length, shortest);
       // On doubles a nearly flat triangle may have no circumcentre (its denominator is zero).
       if (!std::isfinite(CGAL::to_double(c.x())) || !std::isfinite(CGAL::to_double(c.y()))) return false;
       // Constrained edges of f and of its neighbours that c encroaches (c inside their
@@ -646,8 +665,7 @@ struct Band {
       // Only inside the face's own region: the segment from f to c must not cross a constraint,
       // which the region label tells (labels are from this pass; new faces have none).
       if (type != Cdt::FACE || cdt_.is_infinite(at) || at->info().id != f->info().id) return false;
-      if (breaks_gap(c, at) || crowds_a_vertex(cdt_, c, at, request_.min_edge_length) ||
-          near_constraint(cdt_, at, c, 0.25 * request_.min_edge_length))
+      if (breaks_gap(c, at) || crowds_a_vertex(cdt_, c, at, clearance) || near_constraint(cdt_, at, c, 0.25 * clearance))
         return false;
       cdt_.insert(c, at)->info().interior = true;
       return true;

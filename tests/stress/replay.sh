@@ -29,7 +29,7 @@ while IFS='|' read -r file opts want what floor; do
   fi
   if [ -n "$floor" ]; then
     angle=$("$bin" -p "$here/$file" $opts -u "$tmp/out" --quiet --no-oct --report-json "$tmp/report.json" >/dev/null 2>&1 &&
-            grep -o '"min_angle_deg": [0-9.e+-]*' "$tmp/report.json" | awk '{print $2}')
+            python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["quality"]["min_angle_deg"])' "$tmp/report.json")
     if [ -z "$angle" ] || ! awk -v a="$angle" -v f="$floor" 'BEGIN { exit !(a >= f) }'; then
       echo "FAIL $file [$opts]: smallest angle ${angle:-?} below $floor"; failed=$((failed + 1)); continue
     fi

@@ -558,13 +558,19 @@ struct Band {
     // the input's own scale, which a triangle on it is refined at however far below the size
     // kept to under coarse cells it lies (a spiral's short segments at -s 2), since the input
     // has finitely many such segments.
+    // Not below 128 ulps of its ends' coordinates, though (an eighth of the narrowest cells the
+    // quadtree makes, 1024 ulps): the off-centre must stand clear of the walls by more than
+    // rounding (a slit's end four ulps wide).
     bool whole_input_segment(Face_handle f, int i) const {
+      constexpr double kShortestUlps = 128;
       if (!f->is_constrained(i)) return false;
+      double largest = 0;
       for (const Vertex_handle v : {f->vertex(Cdt::cw(i)), f->vertex(Cdt::ccw(i))}) {
         const std::uint32_t k = v->info().value;
         if (k >= points_.size() || points_[k].a < points_.size()) return false;
+        largest = std::max({largest, std::abs(points_[k].xy.x), std::abs(points_[k].xy.y)});
       }
-      return true;
+      return edge_length(Edge(f, i)) >= kShortestUlps * std::numeric_limits<double>::epsilon() * largest;
     }
 
     // Whether f and a neighbour of its region across an edge that need not stay make a nearly

@@ -334,7 +334,7 @@ namespace {
 // cut into two triangles along a diagonal where both triangles have every corner at least this
 // and at least the band's smallest (degrees).
 constexpr double kPoorQuadSine = 0.70710678118654746;
-constexpr double kSplitTriangleFloorDeg = 40.0;
+constexpr double kSplitTriangleFloorDeg = 35.0;
 
 // The diagonal (0: nodes 0-2, 1: nodes 1-3) whose two triangles' smallest corner is larger,
 // and that corner.

@@ -54,7 +54,7 @@ std::size_t recombine_band(Mesh& mesh, const RecombineRules& rules, const KeptEd
 std::size_t recut_quad_triangle_pairs(Mesh& mesh, double below, const KeptEdge& kept = {});
 
 // A band quad with a corner outside [45, 135] degrees becomes two triangles along the diagonal
-// that gives the better pair, where both have every corner at least 40 degrees and the band's
+// that gives the better pair, where both have every corner at least 35 degrees and the band's
 // smallest: the mesh's smallest and largest angles stay (a diagonal only splits corners) and
 // its worst quads go where triangles serve better. Returns the number of quads split.
 std::size_t split_poor_quads(Mesh& mesh);

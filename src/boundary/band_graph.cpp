@@ -167,6 +167,74 @@ std::uint32_t add_chain_point(const BandContext& ctx, BandGraph& graph, std::uin
   return id;
 }
 
+// The spacing of chain points on chord c at p, with the walls beside it measured at `probe`, a
+// point of the chord at or near p: the cell at p, or less beside a thin part. Across a channel
+// thinner than half the cells (no core cell fits in it), pieces as long as it is wide, down to
+// a sixteenth of a cell: the triangles spanning it then have angles near 45 to 60 degrees or
+// pair into rectangles, where cell-long pieces on both walls made slivers. Beside a gap outside
+// the domain (a bay, a crack) pieces as long as the gap is wide, down to a quarter cell. In a
+// channel the cell is the smaller of those at p and across from it, so that both walls get the
+// same spacing at points opposite each other.
+double chain_spacing(const BandContext& ctx, std::uint32_t c, const Point2& p, const Point2& probe) {
+  double cell = local_cell_size(ctx.tree, p);
+  Walls::Widths widths = ctx.walls.widths_beside(probe, c, cell);
+  if (widths.channel < cell) {
+    const Point2 across{p.x + widths.across.x - probe.x, p.y + widths.across.y - probe.y};
+    cell = std::min(cell, local_cell_size(ctx.tree, across));
+    widths.channel = std::min(widths.channel, cell);
+    widths.gap = std::min(widths.gap, cell);
+  }
+  return std::min(widths.channel < 0.5 * cell ? std::max(0.0625 * cell, widths.channel) : cell,
+                  widths.gap < 0.5 * cell ? std::max(0.25 * cell, widths.gap) : cell);
+}
+
+// Appends to `out` the parameters of the points that split chord c from t0 to t1 into pieces
+// of about the spacing there. Where the spacing varies along the stretch by more than twice
+// (cells of several levels along a long chord: a thin channel's ends are refined, its middle
+// is not), each half is split on its own, so that pieces follow the cells they lie in. The
+// spacing is sampled at the ends, the quarters and the middle, with the walls beside the ends
+// measured a little inside (at a corner the walls beside it measure no width); the halving
+// depends on those samples alone, so the two walls of a channel, sampled at points opposite
+// each other, get points opposite each other too (their triangles pair into rectangles).
+void split_stretch(const BandContext& ctx, std::uint32_t c, double t0, double t1, std::vector<double>& out) {
+  constexpr double kNearEnd = 1.0 / 1024;
+  const Boundary& b = ctx.g.boundary();
+  auto at = [&](double f) { return point_on_chord(b, ctx.chords, c, t0 + (t1 - t0) * f); };
+  const double length = distance(at(0), at(1));
+  const double middle = chain_spacing(ctx, c, at(0.5), at(0.5));
+  if (length <= middle) return;
+  double finest = middle, coarsest = middle;
+  // Beside no thin part the stretch (between the points of two core nodes, about a cell long)
+  // is split evenly at its middle's cell.
+  const bool thin = middle < local_cell_size(ctx.tree, at(0.5));
+  if (thin)
+    for (const double f : {0.0, 0.25, 0.75, 1.0}) {
+      const double s = chain_spacing(ctx, c, at(f), at(std::clamp(f, kNearEnd, 1 - kNearEnd)));
+      finest = std::min(finest, s);
+      coarsest = std::max(coarsest, s);
+    }
+  if (coarsest > 2 * finest && length > 2 * finest) {
+    const double half = 0.5 * (t0 + t1);
+    split_stretch(ctx, c, t0, half, out);
+    out.push_back(half);
+    split_stretch(ctx, c, half, t1, out);
+    return;
+  }
+  // In a thin part, a stretch a whole number of spacings long (cells are powers of two apart)
+  // gets that number of pieces on both walls, whichever way its length rounds. Elsewhere the
+  // plain count: rounding a cell-long stretch to one piece or two moved the rotor's smallest
+  // angle by a degree or two either way, and the corpus's none for the better.
+  constexpr double kRoundingSlack = 1e-9;
+  const int pieces = static_cast<int>(std::ceil(length / finest * (thin ? 1 - kRoundingSlack : 1.0)));
+  for (int j = 1; j < pieces; ++j) out.push_back(t0 + (t1 - t0) * j / pieces);
+}
+
+std::vector<double> piece_parameters(const BandContext& ctx, std::uint32_t c, double t0, double t1) {
+  std::vector<double> out;
+  split_stretch(ctx, c, t0, t1, out);
+  return out;
+}
+
 // Each chord becomes a chain through its chain points, with extra points wherever a piece is
 // longer than the cells beside it (so band triangles across thin parts stay well shaped) -
 // except along core edges lying on the boundary (`core_pairs`, sorted), which are already edges.
@@ -188,22 +256,9 @@ void add_boundary_chains(const BandContext& ctx, const std::vector<std::array<st
     std::uint32_t last = b.first_copy[c];
     for (std::size_t i = 1; i < chain.size(); ++i) {
       const ChainEntry &p = chain[i - 1], &q = chain[i];
-      if (!(p.id != kNone && q.id != kNone && joined_by_core_edge(p.id, q.id))) {
-        const Point2 mid{0.5 * (p.p.x + q.p.x), 0.5 * (p.p.y + q.p.y)};
-        const double cell = local_cell_size(ctx.tree, mid);
-        // Across a channel thinner than half the cells (no core cell fits in it), pieces as
-        // long as it is wide, down to a quarter cell: the triangles spanning it then have
-        // angles near 45 to 60 degrees and pair into quads, where cell-long pieces on both
-        // walls made slivers.
-        const double width = ctx.walls.channel_width(mid, c, cell);
-        const double spacing = width < 0.5 * cell ? std::max(0.25 * cell, width) : cell;
-        const int pieces = static_cast<int>(std::ceil(distance(p.p, q.p) / spacing));
-        for (int j = 1; j < pieces; ++j) {
-          const double t = p.t + (q.t - p.t) * j / pieces;
-          if (ctx.walls.clear_of_other_walls(point_on_chord(ctx.g.boundary(), ctx.chords, c, t), c))
-            last = add_chain_point(ctx, graph, c, last, t);
-        }
-      }
+      if (!(p.id != kNone && q.id != kNone && joined_by_core_edge(p.id, q.id)))
+        for (const double t : piece_parameters(ctx, c, p.t, q.t))
+          if (ctx.walls.clear_of_other_walls(point_on_chord(b, ctx.chords, c, t), c)) last = add_chain_point(ctx, graph, c, last, t);
       const std::uint32_t id = q.id != kNone ? q.id : add_chain_point(ctx, graph, c, last, q.t);
       if (q.id != kNone) {
         graph.constraints.push_back({last, id});

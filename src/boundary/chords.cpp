@@ -134,20 +134,32 @@ bool Walls::clear_of_other_walls(const Point2& p, std::uint32_t c, std::uint32_t
   return true;
 }
 
-double Walls::channel_width(const Point2& p, std::uint32_t c, double reach) const {
+Walls::Widths Walls::widths_beside(const Point2& p, std::uint32_t c, double reach) const {
   const Boundary& b = g_.boundary();
   const Point2 &ca = b.points[c], &cb = b.points[chords_.chord_end[c]];
   const double cx = cb.x - ca.x, cy = cb.y - ca.y, clen = std::hypot(cx, cy);
-  double best = reach;
+  Widths widths{reach, reach, p};
   for (const std::uint32_t s : segments_near(p, reach)) {
     if (chords_.chord[s] == c) continue;
     const Point2 &a = b.points[s], &e = b.points[b.next[s]];
     const double dx = e.x - a.x, dy = e.y - a.y, len2 = dx * dx + dy * dy;
     if (std::abs(cx * dy - cy * dx) > kHalf * clen * std::sqrt(len2)) continue;  // sin 30 deg
     const double t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2;
-    if (t > 0 && t < 1) best = std::min(best, distance(p, Point2{a.x + t * dx, a.y + t * dy}));
+    if (!(t > 0 && t < 1)) continue;
+    const Point2 foot{a.x + t * dx, a.y + t * dy};
+    // The domain lies left of both walls of a channel, so they run opposite ways, the other on
+    // this one's left; an interface has regions on both sides.
+    const bool across_domain = (cx * dx + cy * dy < 0 && cx * (foot.y - p.y) - cy * (foot.x - p.x) > 0) ||
+                               b.is_interface(b.loop[c]) || b.is_interface(b.loop[s]);
+    const double width = distance(p, foot);
+    if (!across_domain) {
+      widths.gap = std::min(widths.gap, width);
+    } else if (width < widths.channel) {
+      widths.channel = width;
+      widths.across = foot;
+    }
   }
-  return best;
+  return widths;
 }
 
 }  // namespace mixquad

@@ -44,11 +44,16 @@ class Walls {
   // nor across them once rounded), so that a vertex two ulps above a wall still gets its foot.
   bool clear_of_other_walls(const Point2& p, std::uint32_t c, std::uint32_t v) const;
 
-  // The width of the channel or spike p (on chord c) lies in, up to `reach`: the distance to
-  // the nearest other wall running alongside (within 30 degrees of parallel) whose nearest
-  // point to p lies strictly inside it. Not the neighbouring chord at an open corner (its
-  // nearest point is the corner), nor a wall meeting this one across (a reflex corner).
-  double channel_width(const Point2& p, std::uint32_t c, double reach) const;
+  // The widths beside p (on chord c), up to `reach`: the distances to the nearest other walls
+  // running alongside (within 30 degrees of parallel) whose nearest point to p lies strictly
+  // inside them. Not the neighbouring chord at an open corner (its nearest point is the
+  // corner), nor a wall meeting this one across (a reflex corner).
+  struct Widths {
+    double channel;  // across the domain: a channel or spike p lies in
+    double gap;      // across a crack, a bay or a gap outside the domain
+    Point2 across;   // the channel's other wall nearest to p (p itself where none is in reach)
+  };
+  Widths widths_beside(const Point2& p, std::uint32_t c, double reach) const;
 
   // The segments whose boxes come within r of p (scratch storage, valid until the next call).
   const std::vector<std::uint32_t>& segments_near(const Point2& p, double r) const;

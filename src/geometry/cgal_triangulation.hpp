@@ -546,7 +546,15 @@ struct Band {
         const double shortest = std::sqrt(shortest2);
         // The edges at the worst corner are f's edges opposite the two other vertices.
         if (f->is_constrained((worst + 1) % 3) && f->is_constrained((worst + 2) % 3)) continue;
-        if (worst_angle >= request_.min_angle_deg && pairs_into_rectangle(f)) continue;
+        // The halves of a rectangle are left as they are above the request's angle: refining them
+        // towards the goal only spoils the quad recombination makes of them (a band's long
+        // rectangles: a comb at -s 8 lost 13 % of its quads), where the pairs of less regular
+        // quads gain from it (the rotor's min angle, 29 -> 35 degrees). Across a thin channel
+        // at any angle: a point refinement puts on one wall only leaves it out of line with
+        // those on the other, and the slivers beside it no point can mend within the budget.
+        const RectanglePair pair = rectangle_pair(f);
+        if (pair == RectanglePair::kBetweenWalls || (pair == RectanglePair::kFree && worst_angle >= request_.min_angle_deg))
+          continue;
         if (shortest >= request_.min_edge_length || whole_input_segment(f, worst))
           bad.push_back({f->vertex(0), f->vertex(1), f->vertex(2)});
         else too_short_.push_back({f->vertex(0), f->vertex(1), f->vertex(2)});
@@ -573,12 +581,11 @@ struct Band {
       return edge_length(Edge(f, i)) >= kShortestUlps * std::numeric_limits<double>::epsilon() * largest;
     }
 
-    // Whether f and a neighbour of its region across an edge that need not stay make a nearly
-    // rectangular quad (every corner within [80, 100] degrees). Above the request's angle,
-    // refining such a triangle towards the goal only spoils the quad recombination makes of it
-    // (the halves of a band's long rectangles: a comb at -s 8 lost 13 % of its quads);
-    // the pairs of less regular quads gain from it (the rotor's min angle, 29 -> 35 degrees).
-    bool pairs_into_rectangle(Face_handle f) const {
+    // How f pairs with a neighbour of its region across an edge that need not stay: into a
+    // nearly rectangular quad (every corner within [80, 100] degrees), and whether that
+    // rectangle's long sides both lie on constraints (a rectangle across a thin channel).
+    enum class RectanglePair { kNone, kFree, kBetweenWalls };
+    RectanglePair rectangle_pair(Face_handle f) const {
       constexpr double kRectangleSine = 0.98480775301220802;  // sin 80 degrees
       for (int i = 0; i < 3; ++i) {
         const Face_handle g = f->neighbor(i);
@@ -588,9 +595,18 @@ struct Band {
         for (int k = 0; k < 4; ++k) xy[k][0] = position(quad[k]).x, xy[k][1] = position(quad[k]).y;
         double worst = 1.0;
         for (int k = 0; k < 4; ++k) worst = std::min(worst, corner_sine(xy[k], xy[(k + 1) % 4], xy[(k + 3) % 4]));
-        if (worst >= kRectangleSine) return true;
+        if (worst < kRectangleSine) continue;
+        // Side k runs from quad[k] to quad[k + 1]; sides 0 and 3 are f's, 1 and 2 are g's.
+        const bool constrained[4] = {f->is_constrained((i + 2) % 3), g->is_constrained(g->index(quad[3])),
+                                     g->is_constrained(g->index(quad[1])), f->is_constrained((i + 1) % 3)};
+        auto side2 = [&](int k) {
+          const double dx = xy[(k + 1) % 4][0] - xy[k][0], dy = xy[(k + 1) % 4][1] - xy[k][1];
+          return dx * dx + dy * dy;
+        };
+        const int long_side = side2(0) > side2(1) ? 0 : 1;
+        return constrained[long_side] && constrained[long_side + 2] ? RectanglePair::kBetweenWalls : RectanglePair::kFree;
       }
-      return false;
+      return RectanglePair::kNone;
     }
 
     // Where f is the triangle of an input corner (its two edges at a vertex constrained, the
@@ -599,10 +615,17 @@ struct Band {
     // later passes while the two still differ so). The pieces are no shorter than the corner's
     // shorter side, the input's own scale, which may be far below the size refinement keeps to
     // under coarse cells (a tightly curved boundary at a coarse level).
+    // Not where the two edges run on along one wall (a flat triangle between two of its pieces
+    // and the chord over them, which rounding leaves beside a straight wall): that is no corner,
+    // and splitting one piece would put a point on that wall alone, out of line with those on
+    // the wall across a thin channel.
     bool split_long_leg(Face_handle f) {
+      constexpr double kStraightDeg = 179;
       for (int v = 0; v < 3; ++v) {
         const int first = (v + 1) % 3, second = (v + 2) % 3;  // f's edges at vertex v
         if (!f->is_constrained(first) || !f->is_constrained(second) || f->is_constrained(v)) continue;
+        if (corner_angle_deg(position(f->vertex(v)), position(f->vertex(first)), position(f->vertex(second))) > kStraightDeg)
+          return false;
         const double a = edge_length(Edge(f, first)), b = edge_length(Edge(f, second));
         const Edge longer(f, a > b ? first : second);
         return std::max(a, b) >= 2 * std::min(a, b) && splittable(longer) && split_at_midpoint(longer);

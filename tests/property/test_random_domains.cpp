@@ -135,6 +135,34 @@ TEST(Property, SameInputAndOptionsGiveTheSameMesh) {
   EXPECT_GE(compared, 9u);
 }
 
+// Issue 11's class 4: rectangles 100 to 1e5 times longer than wide, turned off the axes, scaled
+// and offset, at coarse levels (cells far wider than the rectangle). The band's wall pieces
+// follow the cells along the channel and stand opposite each other on its two walls, so the
+// triangles across it pair into rectangles: the target floors everywhere, nearly all quads.
+TEST(Property, ThinRotatedRectanglesMeshIntoQuadsWithinTheTargetFloors) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int i = 0; i < 24; ++i) {
+    const double aspect = std::pow(10.0, 2 + 3 * unit(rng)), angle = 2 * M_PI * unit(rng);
+    const double scale = std::pow(10.0, -4 + 8 * unit(rng)), offset = scale * std::pow(10.0, 3 * unit(rng));
+    const double c = std::cos(angle), s = std::sin(angle);
+    std::vector<Point2> rect;
+    for (const Point2 p : {Point2{0, 0}, Point2{1, 0}, Point2{1, 1 / aspect}, Point2{0, 1 / aspect}})
+      rect.push_back({offset + scale * (c * p.x - s * p.y), -offset + scale * (s * p.x + c * p.y)});
+    Options options;
+    options.surface_level = 2 + i % 3;
+    SCOPED_TRACE("aspect " + std::to_string(aspect) + " angle " + std::to_string(angle * 180 / M_PI) + " scale " +
+                 std::to_string(scale) + " -s " + std::to_string(options.surface_level));
+    const Domain domain = Domain::from_polylines(test::make_input({rect}), options);
+    const MeshResult r = generate_mesh(domain, options);
+    const MeshCheckReport check = check_fitted_mesh(r.mesh, domain);
+    ASSERT_TRUE(check.valid()) << check.problems();
+    const QualityFloorReport floors = check_quality_floors(r.mesh, domain, kMixedTargetFloors);
+    EXPECT_TRUE(floors.met()) << floors.problems();
+    EXPECT_GE(quality_report(r.mesh).quads, 0.8 * r.mesh.num_cells());
+  }
+}
+
 TEST(Property, TooLargeAMeshStopsBeforeItIsBuilt) {
   Options options;
   options.all_level = 20;  // 4^20 leaves over the square

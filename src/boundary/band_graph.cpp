@@ -170,22 +170,16 @@ std::uint32_t add_chain_point(const BandContext& ctx, BandGraph& graph, std::uin
 // The spacing of chain points on chord c at p, with the walls beside it measured at `probe`, a
 // point of the chord at or near p: the cell at p, or less beside a thin part. Across a channel
 // thinner than half the cells (no core cell fits in it), pieces as long as it is wide, down to
-// a sixteenth of a cell: the triangles spanning it then have angles near 45 to 60 degrees or
-// pair into rectangles, where cell-long pieces on both walls made slivers. Beside a gap outside
-// the domain (a bay, a crack) pieces as long as the gap is wide, down to a quarter cell. In a
-// channel the cell is the smaller of those at p and across from it, so that both walls get the
-// same spacing at points opposite each other.
+// a quarter cell: the triangles spanning it then have angles near 45 to 60 degrees, or, where
+// it is thinner still, pair into rectangles, where cell-long pieces on both walls made slivers.
+// There the cell is the smaller of those at p and across the channel, so that both walls get
+// the same spacing at points opposite each other.
 double chain_spacing(const BandContext& ctx, std::uint32_t c, const Point2& p, const Point2& probe) {
   double cell = local_cell_size(ctx.tree, p);
-  Walls::Widths widths = ctx.walls.widths_beside(probe, c, cell);
-  if (widths.channel < cell) {
-    const Point2 across{p.x + widths.across.x - probe.x, p.y + widths.across.y - probe.y};
-    cell = std::min(cell, local_cell_size(ctx.tree, across));
-    widths.channel = std::min(widths.channel, cell);
-    widths.gap = std::min(widths.gap, cell);
-  }
-  return std::min(widths.channel < 0.5 * cell ? std::max(0.0625 * cell, widths.channel) : cell,
-                  widths.gap < 0.5 * cell ? std::max(0.25 * cell, widths.gap) : cell);
+  const Walls::Channel channel = ctx.walls.channel_at(probe, c, cell);
+  if (channel.width < 0.5 * cell)
+    cell = std::min(cell, local_cell_size(ctx.tree, Point2{p.x + channel.across.x - probe.x, p.y + channel.across.y - probe.y}));
+  return channel.width < 0.5 * cell ? std::max(0.25 * cell, channel.width) : cell;
 }
 
 // Appends to `out` the parameters of the points that split chord c from t0 to t1 into pieces

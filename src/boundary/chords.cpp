@@ -134,11 +134,11 @@ bool Walls::clear_of_other_walls(const Point2& p, std::uint32_t c, std::uint32_t
   return true;
 }
 
-Walls::Widths Walls::widths_beside(const Point2& p, std::uint32_t c, double reach) const {
+Walls::Channel Walls::channel_at(const Point2& p, std::uint32_t c, double reach) const {
   const Boundary& b = g_.boundary();
   const Point2 &ca = b.points[c], &cb = b.points[chords_.chord_end[c]];
   const double cx = cb.x - ca.x, cy = cb.y - ca.y, clen = std::hypot(cx, cy);
-  Widths widths{reach, reach, p};
+  Channel channel{reach, p};
   for (const std::uint32_t s : segments_near(p, reach)) {
     if (chords_.chord[s] == c) continue;
     const Point2 &a = b.points[s], &e = b.points[b.next[s]];
@@ -147,19 +147,9 @@ Walls::Widths Walls::widths_beside(const Point2& p, std::uint32_t c, double reac
     const double t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2;
     if (!(t > 0 && t < 1)) continue;
     const Point2 foot{a.x + t * dx, a.y + t * dy};
-    // The domain lies left of both walls of a channel, so they run opposite ways, the other on
-    // this one's left; an interface has regions on both sides.
-    const bool across_domain = (cx * dx + cy * dy < 0 && cx * (foot.y - p.y) - cy * (foot.x - p.x) > 0) ||
-                               b.is_interface(b.loop[c]) || b.is_interface(b.loop[s]);
-    const double width = distance(p, foot);
-    if (!across_domain) {
-      widths.gap = std::min(widths.gap, width);
-    } else if (width < widths.channel) {
-      widths.channel = width;
-      widths.across = foot;
-    }
+    if (distance(p, foot) < channel.width) channel = Channel{distance(p, foot), foot};
   }
-  return widths;
+  return channel;
 }
 
 }  // namespace mixquad

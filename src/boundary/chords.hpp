@@ -44,16 +44,16 @@ class Walls {
   // nor across them once rounded), so that a vertex two ulps above a wall still gets its foot.
   bool clear_of_other_walls(const Point2& p, std::uint32_t c, std::uint32_t v) const;
 
-  // The widths beside p (on chord c), up to `reach`: the distances to the nearest other walls
-  // running alongside (within 30 degrees of parallel) whose nearest point to p lies strictly
-  // inside them. Not the neighbouring chord at an open corner (its nearest point is the
-  // corner), nor a wall meeting this one across (a reflex corner).
-  struct Widths {
-    double channel;  // across the domain: a channel or spike p lies in
-    double gap;      // across a crack, a bay or a gap outside the domain
-    Point2 across;   // the channel's other wall nearest to p (p itself where none is in reach)
+  // The width of the channel, spike or gap p (on chord c) lies in, up to `reach`: the distance
+  // to the nearest other wall running alongside (within 30 degrees of parallel) whose nearest
+  // point to p lies strictly inside it, and that point (p itself where none is in reach). Not
+  // the neighbouring chord at an open corner (its nearest point is the corner), nor a wall
+  // meeting this one across (a reflex corner).
+  struct Channel {
+    double width;
+    Point2 across;
   };
-  Widths widths_beside(const Point2& p, std::uint32_t c, double reach) const;
+  Channel channel_at(const Point2& p, std::uint32_t c, double reach) const;
 
   // The segments whose boxes come within r of p (scratch storage, valid until the next call).
   const std::vector<std::uint32_t>& segments_near(const Point2& p, double r) const;

@@ -33,8 +33,22 @@ struct Candidate {
   std::array<std::uint32_t, 4> quad;
 };
 
+// Whether the quad's longer opposite sides are both at least twice its shorter ones.
+bool is_thin(const std::vector<double>& xy, const std::array<std::uint32_t, 4>& quad) {
+  constexpr double kThinRatio2 = 4;  // squared
+  double side2[4];
+  for (int k = 0; k < 4; ++k) {
+    const std::uint32_t a = quad[k], b = quad[(k + 1) % 4];
+    const double dx = xy[2 * b] - xy[2 * a], dy = xy[2 * b + 1] - xy[2 * a + 1];
+    side2[k] = dx * dx + dy * dy;
+  }
+  const int k = side2[0] + side2[2] > side2[1] + side2[3] ? 0 : 1;  // the longer pair: k and k + 2
+  return std::min(side2[k], side2[k + 2]) >= kThinRatio2 * std::max(side2[k + 1], side2[(k + 3) % 4]);
+}
+
 std::vector<Candidate> candidates(const std::vector<double>& xy, const std::vector<std::array<std::uint32_t, 3>>& tris,
-                                  const std::vector<std::uint32_t>& part, double min_jacobian, const KeptEdge& kept) {
+                                  const std::vector<std::uint32_t>& part, const RecombineRules& rules, const KeptEdge& kept) {
+  const double min_jacobian = rules.min_quad_jacobian;
   std::vector<HalfEdge> edges;
   edges.reserve(3 * tris.size());
   for (std::uint32_t t = 0; t < tris.size(); ++t)
@@ -59,6 +73,7 @@ std::vector<Candidate> candidates(const std::vector<double>& xy, const std::vect
     const bool sliver = worst_corner_sine(xy.data(), te.data(), 3) < kSliverSine ||
                         worst_corner_sine(xy.data(), tris[f.triangle].data(), 3) < kSliverSine;
     if (score < (sliver ? kMixedFloors.min_quad_jacobian : min_jacobian)) continue;
+    if (rules.thin_only && !is_thin(xy, quad)) continue;
     out.push_back(Candidate{sliver, score, e.triangle, f.triangle, quad});
   }
   // Slivers first (a gap's triangle and its trapezoid partner), then best quads first.
@@ -137,7 +152,7 @@ void recombine_triangles(const std::vector<double>& xy, const std::vector<std::a
                          const std::vector<std::uint32_t>& part, const RecombineRules& rules, PolygonList& out,
                          const KeptEdge& kept) {
   auto part_of = [&](std::uint32_t t) { return part.empty() ? 0u : part[t]; };
-  const std::vector<Candidate> pairs = candidates(xy, triangles, part, rules.min_quad_jacobian, kept);
+  const std::vector<Candidate> pairs = candidates(xy, triangles, part, rules, kept);
   const Pairing pairing(pairs, triangles.size(), rules.augment);
   for (std::uint32_t t = 0; t < triangles.size(); ++t) {
     const std::uint32_t c = pairing.mate(t);

@@ -29,6 +29,9 @@ struct RecombineRules {
   // augmenting paths: more quads, some worse than the greedy's (the all-quad mode, whose split
   // keeps every quad corner, is better off with the greedy's alone).
   bool augment;
+  // Only quads whose longer sides are at least twice the shorter (their triangles have corners
+  // under 27 degrees): the rectangles across a channel thinner than its pieces are long.
+  bool thin_only = false;
 };
 
 // Node i of the triangles is at xy[2i], xy[2i+1]. A pair is merged when the quad meets the

@@ -68,11 +68,13 @@ class StageClock {
 // split keeps each quad's corners, the best pairs only, greedily (augmenting paths there took
 // 16 of the 603 matrix meshes out of the mode's target), down to 0.4, which smoothing raises.
 RecombineRules recombine_rules(bool all_quad) { return all_quad ? RecombineRules{0.4, false} : RecombineRules{0.5, true}; }
-// Before the first smoothing, the pairs that make rectangles (every corner within [80, 100]
-// degrees) only: the halves of the rectangles across a thin channel, whose triangles on their
-// own have angles of a degree or less, which smoothing would raise by sliding the nodes on
-// one wall out of line with those on the other, leaving pairs no longer fit to join.
-constexpr RecombineRules kRectanglesOnly{0.98480775301220802, false};
+// Before the first smoothing, the thin rectangles (every corner within [80, 100] degrees, the
+// long sides twice the short ones: across a channel thinner than its pieces) only: their
+// triangles on their own have small angles (a degree or less in a 1e6:1 channel), which
+// smoothing would raise by sliding the nodes on one wall out of line with those on the other,
+// leaving pairs no longer fit to join. (Joining every rectangle pair this early took other
+// pairings from recombination: Greece at -s 6 lost a point of quads.)
+constexpr RecombineRules kThinRectangles{0.98480775301220802, false, true};
 
 // Smoothing searches around the nodes whose worst cell is below these (scaled Jacobians): in the
 // mixed mode, a little above the quality floors before the band's triangles pair (a wider search
@@ -236,11 +238,11 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
     FittedMesh fitted = fit_boundary(std::move(*conforming), tree, geometry, band);
     conforming.reset();
     clock.lap("fit boundary");
-    // Pair the band's triangles that make rectangles, smooth the rest, pair them into quads,
-    // smooth again, cut bad quad-triangle pairs again.
+    // Pair the band's triangles that make thin rectangles, smooth the rest, pair them into
+    // quads, smooth again, cut bad quad-triangle pairs again.
     clock.begin("smooth");
     const int iterations = options.smooth ? options.smoothing_iterations : 0;
-    recombine_band(fitted.mesh, kRectanglesOnly, constraint_edges(fitted.mesh, geometry));
+    recombine_band(fitted.mesh, kThinRectangles, constraint_edges(fitted.mesh, geometry));
     smooth(fitted.mesh, geometry.boundary(), fitted.motion, nodes_near_band(fitted.mesh, 1), iterations,
            kMixedSearchBelow, fitted.may_slide_to);
     recombine_band(fitted.mesh, recombine_rules(options.all_quad), constraint_edges(fitted.mesh, geometry));

@@ -148,7 +148,7 @@ def dedupe(loop):
 
 
 def thin_rectangle(rng):
-    aspect = 10 ** rng.uniform(1, 4)
+    aspect = 10 ** rng.uniform(1, 6)
     rect = [(0, 0), (aspect, 0), (aspect, 1), (0, 1)]
     moved, note = similarity([rect], rng, scale_exp=(-3, 3))
     return moved, f"rectangle {aspect:.3g}:1 " + note

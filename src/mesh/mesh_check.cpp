@@ -281,22 +281,90 @@ class EdgeGrid {
     entry_.resize(start_.back());
     std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
     for_each_entry([&](std::size_t cell, std::uint32_t e) { entry_[fill[cell]++] = e; });
+    split_crowded_cells();
   }
 
   // The boundary edges node v hangs on.
   std::size_t hanging_count(std::uint32_t v) const {
     const double* p = &mesh_.xy[2 * v];
     if (!(x0_ <= p[0] && p[0] <= x1_ && y0_ <= p[1] && p[1] <= y1_)) return 0;  // beyond every edge's box
-    const std::size_t cell = std::size_t(cell_y(p[1])) * g_ + cell_x(p[0]);
+    const double tx = (p[0] - x0_) * per_x_, ty = (p[1] - y0_) * per_y_;
+    const int cx = cell_at(tx), cy = cell_at(ty);
+    const std::size_t cell = std::size_t(cy) * g_ + cx;
+    const std::uint32_t* first = entry_.data() + start_[cell];
+    const std::uint32_t* last = entry_.data() + start_[cell + 1];
+    if (const SubGrid* sub = sub_grid(cell)) {
+      const std::size_t fine = sub->first + std::size_t(sub->fine_at(ty, cy)) * sub->side + sub->fine_at(tx, cx);
+      first = sub_entry_.data() + sub_start_[fine];
+      last = sub_entry_.data() + sub_start_[fine + 1];
+    }
     std::size_t count = 0;
-    for (std::uint32_t k = start_[cell]; k < start_[cell + 1]; ++k) {
-      const std::array<std::uint32_t, 2>& e = edges_[entry_[k]];
+    for (const std::uint32_t* k = first; k != last; ++k) {
+      const std::array<std::uint32_t, 2>& e = edges_[*k];
       if (v != e[0] && v != e[1]) count += hangs_on_edge(p, &mesh_.xy[2 * e[0]], &mesh_.xy[2 * e[1]], tolerance_);
     }
     return count;
   }
 
  private:
+  // A crowded cell's finer grid of side x side cells: where the boundary edges gather along a
+  // line (a thin channel turned off the axes: every node a boundary node, hundreds of edges in
+  // each cell the line crosses) a node tests the edges of its finer cell only.
+  struct SubGrid {
+    int side;
+    std::size_t first;  // its first cell in sub_start_
+    // The finer cell (0..side-1) of grid coordinate t (cells of the coarse grid per unit) in
+    // coarse cell `cell`: monotone in t, as cell_at is, so a box's range holds its points' cells.
+    int fine_at(double t, int cell) const {
+      const double f = (t - cell) * side;
+      return f >= 1 ? (f < side ? static_cast<int>(f) : side - 1) : 0;
+    }
+  };
+  static constexpr std::uint32_t kCrowded = 32;  // entries in a cell worth a finer grid
+  static constexpr int kMaxSide = 16;
+
+  const SubGrid* sub_grid(std::size_t cell) const {
+    if (sub_of_.empty() || sub_of_[cell] == kNoSubGrid) return nullptr;
+    return &subs_[sub_of_[cell]];
+  }
+
+  // Gives each cell of more than kCrowded entries a finer grid (about eight entries a finer
+  // cell along a line through it) and lists its edges there.
+  void split_crowded_cells() {
+    for (std::size_t c = 0; c + 1 < start_.size(); ++c) {
+      const std::uint32_t count = start_[c + 1] - start_[c];
+      if (count <= kCrowded) continue;
+      if (sub_of_.empty()) sub_of_.assign(start_.size() - 1, kNoSubGrid);
+      const int side = std::min<int>(kMaxSide, static_cast<int>((count + 7) / 8));
+      sub_of_[c] = static_cast<std::uint32_t>(subs_.size());
+      subs_.push_back(SubGrid{side, subs_.empty() ? 0 : subs_.back().first + std::size_t(subs_.back().side) * subs_.back().side});
+    }
+    if (subs_.empty()) return;
+    sub_start_.assign(subs_.back().first + std::size_t(subs_.back().side) * subs_.back().side + 1, 0);
+    auto for_each_sub_entry = [&](auto&& visit) {
+      for (std::size_t c = 0; c + 1 < start_.size(); ++c) {
+        const SubGrid* sub = sub_grid(c);
+        if (!sub) continue;
+        const int cx = static_cast<int>(c % g_), cy = static_cast<int>(c / g_);
+        for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
+          const double* a = &mesh_.xy[2 * edges_[entry_[k]][0]];
+          const double* b = &mesh_.xy[2 * edges_[entry_[k]][1]];
+          const int fx0 = sub->fine_at((std::min(a[0], b[0]) - tolerance_ - x0_) * per_x_, cx);
+          const int fx1 = sub->fine_at((std::max(a[0], b[0]) + tolerance_ - x0_) * per_x_, cx);
+          const int fy0 = sub->fine_at((std::min(a[1], b[1]) - tolerance_ - y0_) * per_y_, cy);
+          const int fy1 = sub->fine_at((std::max(a[1], b[1]) + tolerance_ - y0_) * per_y_, cy);
+          for (int fy = fy0; fy <= fy1; ++fy)
+            for (int fx = fx0; fx <= fx1; ++fx) visit(sub->first + std::size_t(fy) * sub->side + fx, entry_[k]);
+        }
+      }
+    };
+    for_each_sub_entry([&](std::size_t fine, std::uint32_t) { ++sub_start_[fine + 1]; });
+    for (std::size_t f = 1; f < sub_start_.size(); ++f) sub_start_[f] += sub_start_[f - 1];
+    sub_entry_.resize(sub_start_.back());
+    std::vector<std::uint32_t> fill(sub_start_.begin(), sub_start_.end() - 1);
+    for_each_sub_entry([&](std::size_t fine, std::uint32_t e) { sub_entry_[fill[fine]++] = e; });
+  }
+
   int cell_x(double x) const { return cell_at((x - x0_) * per_x_); }
   int cell_y(double y) const { return cell_at((y - y0_) * per_y_); }
   // Clamped in doubles before the conversion: NaN (a node without finite coordinates, which
@@ -317,6 +385,10 @@ class EdgeGrid {
   double per_x_ = 1, per_y_ = 1;  // cells per unit of length
   int g_ = 1;
   std::vector<std::uint32_t> start_, entry_;
+  static constexpr std::uint32_t kNoSubGrid = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> sub_of_;  // per cell: its finer grid in subs_ (kNoSubGrid: none); empty: no cell has one
+  std::vector<SubGrid> subs_;
+  std::vector<std::uint32_t> sub_start_, sub_entry_;
 };
 
 // Pairs of a node and a boundary edge it lies strictly inside (hangs on).

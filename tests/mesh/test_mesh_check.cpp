@@ -317,6 +317,25 @@ TEST(MeshCheck, ATJunctionIsAHangingNode) {
   EXPECT_NE(r.problems().find("hanging_nodes=1"), std::string::npos) << r.problems();
 }
 
+// A strip of 20 000 quads 1e-3 wide turned 30 degrees: every node on the boundary and the
+// boundary edges along one line, hundreds of them in each cell of the checker's edge grid that
+// the line crosses (its crowded cells get finer grids). A node at the middle of one bottom edge
+// (and a quad of its own there) hangs on it, once; the strip alone has no hanging node.
+TEST(MeshCheck, AHangingNodeOnAThinTurnedStripIsFoundOnce) {
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  auto at = [&](double u, double v) { return Point2{c * u - s * v, s * u + c * v}; };
+  constexpr int kQuads = 20000;
+  constexpr double kWidth = 1e-3;
+  MeshBuilder b;
+  for (int i = 0; i < kQuads; ++i) b.cell({at(i, 0), at(i + 1, 0), at(i + 1, kWidth), at(i, kWidth)});
+  expect_valid(check_mesh(b.mesh()));
+  // Below the strip's edge from u = 1234 to 1235, a quad whose top edge is that edge's halves.
+  b.cell({at(1234, -kWidth), at(1235, -kWidth), at(1235, 0), at(1234.5, 0)});
+  b.cell({at(1234, -kWidth), at(1234.5, 0), at(1234, 0)});
+  const MeshCheckReport r = check_mesh(b.mesh());
+  EXPECT_EQ(r.hanging_nodes, 1u) << r.problems();
+}
+
 // A 200 x 200 grid (40 000 cells: the checker's parts run on threads of their own) with one
 // defect of each kind, each counted once: a lone node hanging on the bottom edge, a triangle
 // walking a top edge the way its grid cell does (three cells on it), a second node at the

@@ -83,7 +83,7 @@ bool interior_pairs(Entry* first, Entry* last) {
   exchange(first[0], first[2]);
   exchange(first[1], first[3]);
   exchange(first[1], first[2]);
-  return pair_is_edge(first) & pair_is_edge(first + 2);  // sorted, the two are different edges
+  return pair_is_edge(first) && pair_is_edge(first + 2);  // sorted, the two are different edges
 }
 
 // mesh_edges with entries of type Entry, each (other node - lower node) << 1 | (the cell walks

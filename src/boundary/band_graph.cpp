@@ -173,13 +173,19 @@ std::uint32_t add_chain_point(const BandContext& ctx, BandGraph& graph, std::uin
 // a quarter cell: the triangles spanning it then have angles near 45 to 60 degrees, or, where
 // it is thinner still, pair into rectangles, where cell-long pieces on both walls made slivers.
 // There the cell is the smaller of those at p and across the channel, so that both walls get
-// the same spacing at points opposite each other.
-double chain_spacing(const BandContext& ctx, std::uint32_t c, const Point2& p, const Point2& probe) {
-  double cell = local_cell_size(ctx.tree, p);
-  const Walls::Channel channel = ctx.walls.channel_at(probe, c, cell);
+// the same spacing at points opposite each other. `thin`: shorter than the cell at p.
+struct ChainSpacing {
+  double length;
+  bool thin;
+};
+ChainSpacing chain_spacing(const BandContext& ctx, std::uint32_t c, const Point2& p, const Point2& probe) {
+  const double cell_at_p = local_cell_size(ctx.tree, p);
+  const Walls::Channel channel = ctx.walls.channel_at(probe, c, cell_at_p);
+  double cell = cell_at_p;
   if (channel.width < 0.5 * cell)
     cell = std::min(cell, local_cell_size(ctx.tree, Point2{p.x + channel.across.x - probe.x, p.y + channel.across.y - probe.y}));
-  return channel.width < 0.5 * cell ? std::max(0.25 * cell, channel.width) : cell;
+  const double length = channel.width < 0.5 * cell ? std::max(0.25 * cell, channel.width) : cell;
+  return {length, length < cell_at_p};
 }
 
 // Appends to `out` the parameters of the points that split chord c from t0 to t1 into pieces
@@ -195,15 +201,14 @@ void split_stretch(const BandContext& ctx, std::uint32_t c, double t0, double t1
   const Boundary& b = ctx.g.boundary();
   auto at = [&](double f) { return point_on_chord(b, ctx.chords, c, t0 + (t1 - t0) * f); };
   const double length = distance(at(0), at(1));
-  const double middle = chain_spacing(ctx, c, at(0.5), at(0.5));
-  if (length <= middle) return;
-  double finest = middle, coarsest = middle;
+  const ChainSpacing middle = chain_spacing(ctx, c, at(0.5), at(0.5));
+  if (length <= middle.length) return;
+  double finest = middle.length, coarsest = middle.length;
   // Beside no thin part the stretch (between the points of two core nodes, about a cell long)
   // is split evenly at its middle's cell.
-  const bool thin = middle < local_cell_size(ctx.tree, at(0.5));
-  if (thin)
+  if (middle.thin)
     for (const double f : {0.0, 0.25, 0.75, 1.0}) {
-      const double s = chain_spacing(ctx, c, at(f), at(std::clamp(f, kNearEnd, 1 - kNearEnd)));
+      const double s = chain_spacing(ctx, c, at(f), at(std::clamp(f, kNearEnd, 1 - kNearEnd))).length;
       finest = std::min(finest, s);
       coarsest = std::max(coarsest, s);
     }
@@ -219,7 +224,7 @@ void split_stretch(const BandContext& ctx, std::uint32_t c, double t0, double t1
   // plain count: rounding a cell-long stretch to one piece or two moved the rotor's smallest
   // angle by a degree or two either way, and the corpus's none for the better.
   constexpr double kRoundingSlack = 1e-9;
-  const int pieces = static_cast<int>(std::ceil(length / finest * (thin ? 1 - kRoundingSlack : 1.0)));
+  const int pieces = static_cast<int>(std::ceil(length / finest * (middle.thin ? 1 - kRoundingSlack : 1.0)));
   for (int j = 1; j < pieces; ++j) out.push_back(t0 + (t1 - t0) * j / pieces);
 }
 

@@ -347,12 +347,9 @@ class EdgeGrid {
         if (!sub) continue;
         const int cx = static_cast<int>(c % g_), cy = static_cast<int>(c / g_);
         for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
-          const double* a = &mesh_.xy[2 * edges_[entry_[k]][0]];
-          const double* b = &mesh_.xy[2 * edges_[entry_[k]][1]];
-          const int fx0 = sub->fine_at((std::min(a[0], b[0]) - tolerance_ - x0_) * per_x_, cx);
-          const int fx1 = sub->fine_at((std::max(a[0], b[0]) + tolerance_ - x0_) * per_x_, cx);
-          const int fy0 = sub->fine_at((std::min(a[1], b[1]) - tolerance_ - y0_) * per_y_, cy);
-          const int fy1 = sub->fine_at((std::max(a[1], b[1]) + tolerance_ - y0_) * per_y_, cy);
+          const std::array<double, 4> t = grid_box(entry_[k]);
+          const int fx0 = sub->fine_at(t[0], cx), fy0 = sub->fine_at(t[1], cy);
+          const int fx1 = sub->fine_at(t[2], cx), fy1 = sub->fine_at(t[3], cy);
           for (int fy = fy0; fy <= fy1; ++fy)
             for (int fx = fx0; fx <= fx1; ++fx) visit(sub->first + std::size_t(fy) * sub->side + fx, entry_[k]);
         }
@@ -365,17 +362,21 @@ class EdgeGrid {
     for_each_sub_entry([&](std::size_t fine, std::uint32_t e) { sub_entry_[fill[fine]++] = e; });
   }
 
-  int cell_x(double x) const { return cell_at((x - x0_) * per_x_); }
-  int cell_y(double y) const { return cell_at((y - y0_) * per_y_); }
   // Clamped in doubles before the conversion: NaN (a node without finite coordinates, which
   // makes its cells degenerate) and values beyond int must not reach it.
   int cell_at(double t) const { return t >= 1 ? (t < g_ ? static_cast<int>(t) : g_ - 1) : 0; }
-  // The cells edge e's widened box overlaps: x from, y from, x to, y to.
-  std::array<int, 4> cells_of(std::uint32_t e) const {
+  // Edge e's box, widened by the tolerance, in grid coordinates (cells per unit from the
+  // grid's corner): x from, y from, x to, y to.
+  std::array<double, 4> grid_box(std::uint32_t e) const {
     const double* a = &mesh_.xy[2 * edges_[e][0]];
     const double* b = &mesh_.xy[2 * edges_[e][1]];
-    return {cell_x(std::min(a[0], b[0]) - tolerance_), cell_y(std::min(a[1], b[1]) - tolerance_),
-            cell_x(std::max(a[0], b[0]) + tolerance_), cell_y(std::max(a[1], b[1]) + tolerance_)};
+    return {(std::min(a[0], b[0]) - tolerance_ - x0_) * per_x_, (std::min(a[1], b[1]) - tolerance_ - y0_) * per_y_,
+            (std::max(a[0], b[0]) + tolerance_ - x0_) * per_x_, (std::max(a[1], b[1]) + tolerance_ - y0_) * per_y_};
+  }
+  // The cells edge e's widened box overlaps: x from, y from, x to, y to.
+  std::array<int, 4> cells_of(std::uint32_t e) const {
+    const std::array<double, 4> t = grid_box(e);
+    return {cell_at(t[0]), cell_at(t[1]), cell_at(t[2]), cell_at(t[3])};
   }
 
   const Mesh& mesh_;

@@ -166,6 +166,7 @@ FittedMesh fit_boundary(ConformingMesh&& conforming, const Quadtree& tree, const
                         const BoundaryFitOptions& options) {
   Mesh& m = conforming.mesh;
   NodeInfos nodes = classify_nodes(conforming, tree, geometry);
+  std::vector<char>().swap(conforming.leaf_open);  // classify's only; the fit's peak is later
   const std::vector<char> core = core_cells(m, tree, geometry, nodes, options.core_margin, options.snap_fraction);
   const CoreEdges core_edges = core_boundary(m, core, nodes);
   // The chords and their walls outlive the fit: smoothing asks them where nodes may slide.

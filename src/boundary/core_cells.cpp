@@ -85,17 +85,32 @@ namespace {
 // What the leaves around a node are: bits of a node's kind.
 enum NeighbourKind : std::uint8_t { kNextToInside = 1, kNextToOutside = 2, kNextToCrossing = 4 };
 
-// The kinds of the four leaves around every node. Nodes and leaves are both in Morton order,
-// so the leaf found for one node is a near hint for the next (the lookups run in parallel,
-// each thread's range starting from a binary search).
+// The kinds of the four leaves around every node. Only the nodes of the cells of crossing
+// leaves, of leaves the boundary touches and of open leaves are looked at: a node lies in the
+// closed square of every leaf around it, and a conforming leaf's cells use every node on its
+// square, so every other node has inside leaves all around. Nodes and leaves are both in
+// Morton order, so the leaf found for one node is a near hint for the next (the lookups run in
+// parallel, each thread's range starting from a binary search).
 std::vector<std::uint8_t> neighbour_kinds(const ConformingMesh& cm, const Quadtree& tree) {
-  std::vector<std::uint8_t> kinds(cm.mesh.num_nodes(), 0);
-  const auto count = static_cast<std::int64_t>(kinds.size());
+  const Mesh& m = cm.mesh;
+  std::vector<std::uint8_t> kinds(m.num_nodes(), 0);
+  for (std::size_t c = 0; c < m.num_cells(); ++c) {
+    const std::uint32_t leaf = m.cell_leaf[c];
+    const bool crossed = tree.leaves[leaf].location == Location::Crossing || tree.seg_offset[leaf + 1] > tree.seg_offset[leaf];
+    if (!crossed && !cm.leaf_open[leaf]) continue;
+    const std::uint32_t* n = m.cell_begin(c);
+    for (std::size_t k = 0; k < m.cell_size(c); ++k) kinds[n[k]] = kNextToInside;
+  }
+  std::vector<std::uint32_t> near;
+  for (std::uint32_t n = 0; n < kinds.size(); ++n)
+    if (kinds[n]) near.push_back(n);
+  const auto count = static_cast<std::int64_t>(near.size());
 #pragma omp parallel if (count >= kMinParallelItems)
   {
     std::int64_t hint = -1;
 #pragma omp for schedule(static)
-    for (std::int64_t n = 0; n < count; ++n) {
+    for (std::int64_t i = 0; i < count; ++i) {
+      const std::uint32_t n = near[i];
       std::uint32_t x, y;
       node_lattice_point(cm.node_key[n], x, y);
       std::uint8_t kind = 0;

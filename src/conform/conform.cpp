@@ -39,22 +39,21 @@ struct LeafSides {
   std::vector<char> open;
 };
 
-LeafSides leaf_sides(const Quadtree& tree) {
+LeafSides leaf_sides(const Quadtree& tree, const LeafLocator& locator) {
   LeafSides sides{std::vector<std::uint8_t>(tree.size(), 0), std::vector<char>(tree.size(), 0)};
   const auto n = static_cast<std::int64_t>(tree.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
   for (std::int64_t i = 0; i < n; ++i) {
-    const auto hint = static_cast<std::size_t>(i);
     const Quadrant& q = tree.leaves[i];
-    bool open = tree.find_leaf_near(hint, std::int64_t{q.x} + q.side(), std::int64_t{q.y} + q.side()) < 0;
+    bool open = locator.find_leaf(i, std::int64_t{q.x} + q.side(), std::int64_t{q.y} + q.side()) < 0;
     for (int e = 0; e < 4; ++e) {
       EdgeProbe p[2];
       edge_probes(q, e, p);
-      const std::int64_t first = tree.find_leaf_near(hint, p[0].x, p[0].y);
+      const std::int64_t first = locator.find_leaf(i, p[0].x, p[0].y);
       // A neighbour as large or larger covers the whole edge; a finer one splits it, and the
       // second half is looked at only to know whether its leaf was removed.
       if (first >= 0 && tree.leaves[first].level <= q.level) continue;
-      const std::int64_t second = tree.find_leaf_near(hint, p[1].x, p[1].y);
+      const std::int64_t second = locator.find_leaf(i, p[1].x, p[1].y);
       open = open || first < 0 || second < 0;
       if ((first >= 0 && tree.leaves[first].level > q.level) || (second >= 0 && tree.leaves[second].level > q.level))
         sides.split[i] |= static_cast<std::uint8_t>(1u << e);
@@ -66,11 +65,12 @@ LeafSides leaf_sides(const Quadtree& tree) {
 
 // The leaf of the same level as leaf i across its edge e, when that edge is not split (then the
 // two leaves share it whole), or -1.
-std::int64_t same_level_neighbour(const Quadtree& tree, const LeafSides& sides, std::size_t i, int e) {
+std::int64_t same_level_neighbour(const Quadtree& tree, const LeafLocator& locator, const LeafSides& sides, std::size_t i,
+                                  int e) {
   if (sides.split[i] >> e & 1) return -1;
   EdgeProbe p[2];
   edge_probes(tree.leaves[i], e, p);
-  const std::int64_t j = tree.find_leaf_near(i, p[0].x, p[0].y);
+  const std::int64_t j = locator.find_leaf(i, p[0].x, p[0].y);
   return j >= 0 && tree.leaves[j].level == tree.leaves[i].level ? j : -1;
 }
 
@@ -95,13 +95,13 @@ struct JoinStep {
 // kMaxJoinSteps leaves of its level (breadth first), splitting the edges along the way: each
 // leaf between gets two more split edges and stays even. None found: nothing changes.
 constexpr int kMaxJoinSteps = 4;
-void join_to_nearest_odd_leaf(const Quadtree& tree, LeafSides& sides, std::size_t s, std::vector<JoinStep>& steps) {
+void join_to_nearest_odd_leaf(const Quadtree& tree, const LeafLocator& locator, LeafSides& sides, std::size_t s, std::vector<JoinStep>& steps) {
   steps.assign(1, JoinStep{s, -1, -1, 0});
   for (std::size_t head = 0; head < steps.size(); ++head) {
     const JoinStep at = steps[head];
     if (at.depth == kMaxJoinSteps) continue;
     for (int e = 0; e < 4; ++e) {
-      const std::int64_t found = same_level_neighbour(tree, sides, at.leaf, e);
+      const std::int64_t found = same_level_neighbour(tree, locator, sides, at.leaf, e);
       if (found < 0) continue;
       const auto j = static_cast<std::size_t>(found);
       if (std::any_of(steps.begin(), steps.end(), [j](const JoinStep& step) { return step.leaf == j; })) continue;
@@ -124,11 +124,11 @@ void join_to_nearest_odd_leaf(const Quadtree& tree, LeafSides& sides, std::size_
 // boundary, where every leaf faces the finer row with one split edge, loses all its triangles
 // but one at most). Neighbours first (greedy in Morton order), then the leaves left over through
 // a few leaves of their level. On one thread: the same pairs for any thread count.
-void pair_odd_leaves(const Quadtree& tree, LeafSides& sides) {
+void pair_odd_leaves(const Quadtree& tree, const LeafLocator& locator, LeafSides& sides) {
   for (std::size_t i = 0; i < tree.size(); ++i) {
     if (!has_odd_split(sides, i)) continue;
     for (int e = 0; e < 4; ++e) {
-      const std::int64_t j = same_level_neighbour(tree, sides, i, e);
+      const std::int64_t j = same_level_neighbour(tree, locator, sides, i, e);
       if (j < 0 || !has_odd_split(sides, static_cast<std::size_t>(j))) continue;
       split_shared_edge(sides, i, e, static_cast<std::size_t>(j));
       break;
@@ -136,7 +136,7 @@ void pair_odd_leaves(const Quadtree& tree, LeafSides& sides) {
   }
   std::vector<JoinStep> steps;
   for (std::size_t i = 0; i < tree.size(); ++i)
-    if (has_odd_split(sides, i)) join_to_nearest_odd_leaf(tree, sides, i, steps);
+    if (has_odd_split(sides, i)) join_to_nearest_odd_leaf(tree, locator, sides, i, steps);
 }
 
 // The local nodes a leaf owns: those in its half-open square [x, x+s) x [y, y+s) (corner 0,
@@ -200,9 +200,9 @@ constexpr std::uint32_t kNoNumber = 0xFFFFFFFFu;
 // The number of the node at lattice point (x, y), seen from leaf i; kNoNumber when no leaf
 // owns it and it is no orphan, or its owner does not use it (an unbalanced tree). It runs in
 // parallel loops, which must not throw: the caller does.
-std::uint32_t node_number(const Quadtree& tree, const std::vector<std::uint8_t>& masks, const PatternNodes& patterns,
+std::uint32_t node_number(const Quadtree& tree, const LeafLocator& locator, const std::vector<std::uint8_t>& masks, const PatternNodes& patterns,
                           const NodeNumbers& numbers, std::size_t i, std::uint32_t x, std::uint32_t y) {
-  const std::int64_t j = tree.find_leaf_near(i, x, y);
+  const std::int64_t j = locator.find_leaf(i, x, y);
   if (j < 0) {
     const std::uint64_t key = morton_key(x, y);
     const auto at = std::lower_bound(numbers.orphan_key.begin(), numbers.orphan_key.end(), key);
@@ -214,7 +214,7 @@ std::uint32_t node_number(const Quadtree& tree, const std::vector<std::uint8_t>&
   return numbers.node_base[j] + patterns.owned_rank[masks[j]][local];
 }
 
-NodeNumbers number_nodes(const Quadtree& tree, const LeafSides& sides, const PatternNodes& patterns) {
+NodeNumbers number_nodes(const Quadtree& tree, const LeafLocator& locator, const LeafSides& sides, const PatternNodes& patterns) {
   const std::vector<std::uint8_t>& masks = sides.split;
   const auto n = static_cast<std::int64_t>(tree.size());
   NodeNumbers numbers;
@@ -230,7 +230,7 @@ NodeNumbers number_nodes(const Quadtree& tree, const LeafSides& sides, const Pat
         if (!(used >> local & 1)) continue;
         std::uint32_t x, y;
         local_node(q, local, x, y);
-        if (tree.find_leaf_near(static_cast<std::size_t>(i), x, y) < 0) orphans.push_back(morton_key(x, y));
+        if (locator.find_leaf(i, x, y) < 0) orphans.push_back(morton_key(x, y));
       }
     }
 #pragma omp critical
@@ -262,11 +262,12 @@ void node_lattice_point(std::uint64_t key, std::uint32_t& x, std::uint32_t& y) {
 }
 
 ConformingMesh conform(const Quadtree& tree, TransitionStyle style) {
-  LeafSides sides = leaf_sides(tree);
-  if (style == TransitionStyle::QuadRich) pair_odd_leaves(tree, sides);
+  const LeafLocator locator(tree);
+  LeafSides sides = leaf_sides(tree, locator);
+  if (style == TransitionStyle::QuadRich) pair_odd_leaves(tree, locator, sides);
   const std::vector<std::uint8_t>& masks = sides.split;
   const PatternNodes patterns(style);
-  const NodeNumbers numbers = number_nodes(tree, sides, patterns);
+  const NodeNumbers numbers = number_nodes(tree, locator, sides, patterns);
   const auto n = static_cast<std::int64_t>(tree.size());
   // Where each leaf's cells and their node lists start.
   std::vector<std::uint32_t> cell_base(tree.size() + 1, 0), corner_base(tree.size() + 1, 0);
@@ -311,7 +312,7 @@ ConformingMesh conform(const Quadtree& tree, TransitionStyle style) {
         id[local] = numbers.node_base[i] + patterns.owned_rank[masks[i]][local];
         place_node(id[local], x, y);
       } else {
-        id[local] = node_number(tree, masks, patterns, numbers, static_cast<std::size_t>(i), x, y);
+        id[local] = node_number(tree, locator, masks, patterns, numbers, static_cast<std::size_t>(i), x, y);
         unnumbered = unnumbered || id[local] == kNoNumber;
       }
     }
@@ -326,6 +327,7 @@ ConformingMesh conform(const Quadtree& tree, TransitionStyle style) {
     }
   }
   if (unnumbered) throw std::logic_error("conform: a node has no owning leaf that uses it (the tree is not balanced)");
+  out.leaf_open = std::move(sides.open);
   return out;
 }
 

@@ -14,6 +14,10 @@ namespace mixquad {
 struct ConformingMesh {
   Mesh mesh;
   std::vector<std::uint64_t> node_key;  // per node: Morton key of its lattice point
+  // Per leaf: whether a removed quadrant or the root grid's far side is beside it (across an
+  // edge or its upper-right corner). Every node next to a removed quadrant is a node of such a
+  // leaf's cells.
+  std::vector<char> leaf_open;
 };
 
 // The conforming mesh of a balanced tree.

@@ -98,6 +98,52 @@ std::int64_t Quadtree::find_leaf_near(std::size_t hint, std::int64_t px, std::in
   return leaves[i].contains(ux, uy) ? i : -1;
 }
 
+LeafLocator::LeafLocator(const Quadtree& tree) : tree_(tree) {
+  const std::vector<std::uint64_t>& keys = tree.keys;
+  if (keys.empty()) return;
+  base_ = keys.front();
+  const std::uint64_t range = keys.back() - base_;
+  // Bucket width 2^shift_: the smallest that gives no more buckets than leaves.
+  while ((range >> shift_) >= keys.size()) ++shift_;
+  const std::size_t buckets = static_cast<std::size_t>(range >> shift_) + 1;
+  first_.resize(buckets + 1);
+  std::size_t j = 0;
+  for (std::size_t b = 0; b < buckets; ++b) {
+    const std::uint64_t start = base_ + (static_cast<std::uint64_t>(b) << shift_);
+    while (j < keys.size() && keys[j] < start) ++j;
+    first_[b] = static_cast<std::uint32_t>(j);
+  }
+  first_[buckets] = static_cast<std::uint32_t>(keys.size());
+}
+
+std::int64_t LeafLocator::find_leaf(std::size_t hint, std::int64_t px, std::int64_t py) const {
+  if (px < 0 || py < 0 || px > 0xFFFFFFFFll || py > 0xFFFFFFFFll || first_.empty()) return -1;
+  const auto ux = static_cast<std::uint32_t>(px);
+  const auto uy = static_cast<std::uint32_t>(py);
+  const std::uint64_t key = morton_key(ux, uy);
+  if (key < base_) return -1;
+  const std::uint64_t* keys = tree_.keys.data();
+  const std::size_t n = tree_.keys.size();
+  constexpr std::size_t kNear = 8;
+  // The last key <= key lies in [lo, hi): beside the hint when the keys there bracket it,
+  // else in its bucket (bucket b's keys are keys[first_[b] .. first_[b + 1]); beyond the last
+  // leaf's key, the last bucket).
+  std::size_t lo, hi;
+  if (keys[hint] <= key && (hint + kNear >= n || keys[hint + kNear] > key)) {
+    lo = hint;
+    hi = std::min(n, hint + kNear);
+  } else if (keys[hint] > key && hint >= kNear && keys[hint - kNear] <= key) {
+    lo = hint - kNear;
+    hi = hint;
+  } else {
+    const std::size_t b = std::min(static_cast<std::size_t>((key - base_) >> shift_), first_.size() - 2);
+    lo = first_[b];
+    hi = first_[b + 1];
+  }
+  const std::int64_t i = std::upper_bound(keys + lo, keys + hi, key) - keys - 1;
+  return i >= 0 && tree_.leaves[i].contains(ux, uy) ? i : -1;
+}
+
 int Quadtree::max_level() const {
   int m = 0;
   for (const Quadrant& q : leaves) m = std::max(m, int{q.level});

@@ -116,4 +116,23 @@ struct Quadtree {
   void push(const Quadrant& q, const std::uint32_t* segs_begin, const std::uint32_t* segs_end);
 };
 
+// Finds leaves in a tree that no longer changes, in about constant time: the range of the
+// leaves' keys is cut into about as many buckets of equal width as there are leaves, and a
+// lookup searches its own bucket's leaves only. Conform looks up every leaf's neighbours and
+// foreign nodes, some of them far away in Morton order (across a large quadrant's edge), where
+// galloping from a hint costs two binary searches over the distance.
+class LeafLocator {
+ public:
+  explicit LeafLocator(const Quadtree& tree);
+  // As Quadtree::find_leaf; the leaf is first looked for among the few beside leaf `hint`,
+  // whose keys are in cache.
+  std::int64_t find_leaf(std::size_t hint, std::int64_t px, std::int64_t py) const;
+
+ private:
+  const Quadtree& tree_;
+  std::uint64_t base_ = 0;  // the first leaf's key: bucket b starts at base_ + (b << shift_)
+  int shift_ = 0;
+  std::vector<std::uint32_t> first_;  // per bucket and one past: the number of keys before it
+};
+
 }  // namespace mixquad

@@ -48,9 +48,10 @@ struct SmoothingState {
   NodeCells nc;
   std::vector<double> quality;       // per cell
   std::vector<double> trial;         // scratch: the cells around the node being moved
-  // Per node: its shortest edge when smoothing began. Angles alone do not see an edge shrink:
-  // a quad whose corner slides into its neighbour keeps fair angles as it turns into a triangle.
-  std::vector<double> start_edge;
+  // Per node: the square of its shortest edge when smoothing began. Angles alone do not see an
+  // edge shrink: a quad whose corner slides into its neighbour keeps fair angles as it turns
+  // into a triangle.
+  std::vector<double> start_edge_squared;
   // Compass search serves the nodes whose worst cell is below this.
   double search_below;
   // Per node: the worst quality around it when compass search last failed there (-1: never).
@@ -95,19 +96,37 @@ double worst_around(const SmoothingState& st, std::uint32_t n) {
   return w;
 }
 
-// The shortest edge from node n to a neighbour in its cells: the scale of its moves.
-double shortest_edge_at(const Mesh& m, const NodeCells& nc, std::uint32_t n) {
-  double shortest = INFINITY;
-  const Point2 o{m.xy[2 * n], m.xy[2 * n + 1]};
+// Calls f(w) for each neighbour w of node n along its cells' edges (most twice).
+template <class F>
+void for_each_neighbour(const Mesh& m, const NodeCells& nc, std::uint32_t n, F&& f) {
   for (std::uint32_t i = nc.offset[n]; i < nc.offset[n + 1]; ++i) {
     const std::size_t c = nc.cell[i], k = m.cell_size(c);
     const std::uint32_t* v = m.cell_begin(c);
     for (std::size_t j = 0; j < k; ++j)
       if (v[j] == n) {
-        for (const std::uint32_t w : {v[(j + 1) % k], v[(j + k - 1) % k]})
-          shortest = std::min(shortest, distance(o, Point2{m.xy[2 * w], m.xy[2 * w + 1]}));
+        f(v[(j + 1) % k]);
+        f(v[(j + k - 1) % k]);
       }
   }
+}
+
+// The square of the shortest edge from node n to a neighbour in its cells (squares: every
+// trial move asks, and a square root each edge was a tenth of smoothing's time).
+double shortest_edge_squared_at(const Mesh& m, const NodeCells& nc, std::uint32_t n) {
+  double shortest = INFINITY;
+  const double ox = m.xy[2 * n], oy = m.xy[2 * n + 1];
+  for_each_neighbour(m, nc, n, [&](std::uint32_t w) {
+    const double dx = m.xy[2 * w] - ox, dy = m.xy[2 * w + 1] - oy;
+    shortest = std::min(shortest, dx * dx + dy * dy);
+  });
+  return shortest;
+}
+
+// The shortest edge from node n to a neighbour in its cells: the scale of its moves.
+double shortest_edge_at(const Mesh& m, const NodeCells& nc, std::uint32_t n) {
+  double shortest = INFINITY;
+  const Point2 o{m.xy[2 * n], m.xy[2 * n + 1]};
+  for_each_neighbour(m, nc, n, [&](std::uint32_t w) { shortest = std::min(shortest, distance(o, Point2{m.xy[2 * w], m.xy[2 * w + 1]})); });
   return shortest;
 }
 
@@ -130,7 +149,7 @@ bool improves(const Mesh& m, SmoothingState& st, std::uint32_t n, double worst_b
   if (!acceptable(first)) return false;
   for (std::uint32_t i = begin; i < end; ++i)
     if (i != first && !acceptable(i)) return false;
-  return shortest_edge_at(m, st.nc, n) >= kMinEdgeRatio * st.start_edge[n];
+  return shortest_edge_squared_at(m, st.nc, n) >= kMinEdgeRatio * kMinEdgeRatio * st.start_edge_squared[n];
 }
 
 // The average of the centroids of the cells around n.
@@ -321,7 +340,7 @@ SmoothStats smooth_active_nodes(Mesh& mesh, const Boundary& boundary, const std:
     st.quality[c] = smoothing_quality(mesh, st, c);
   }
   for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n)
-    if (active[n]) st.start_edge[n] = shortest_edge_at(mesh, st.nc, n);
+    if (active[n]) st.start_edge_squared[n] = shortest_edge_squared_at(mesh, st.nc, n);
   const NodeCells& nc = st.nc;
   SmoothStats stats;
   // A node is reconsidered only when something around it moved in the previous sweep.

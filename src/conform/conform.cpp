@@ -92,19 +92,23 @@ struct JoinStep {
 };
 
 // Joins leaf s, of an odd number of split edges, to the nearest other such leaf through at most
-// kMaxJoinSteps leaves of its level (breadth first), splitting the edges along the way: each
-// leaf between gets two more split edges and stays even. None found: nothing changes.
-constexpr int kMaxJoinSteps = 4;
-void join_to_nearest_odd_leaf(const Quadtree& tree, const LeafLocator& locator, LeafSides& sides, std::size_t s, std::vector<JoinStep>& steps) {
+// max_steps leaves of its level (breadth first), splitting the edges along the way: each leaf
+// between gets two more split edges and stays even. None found: nothing changes.
+void join_to_nearest_odd_leaf(const Quadtree& tree, const LeafLocator& locator, LeafSides& sides, std::size_t s,
+                              int max_steps, std::vector<JoinStep>& steps, std::vector<std::uint32_t>& reached_from) {
+  // reached_from[j] == s + 1: leaf j is in this search already (a search reaches hundreds).
+  const auto search = static_cast<std::uint32_t>(s + 1);
   steps.assign(1, JoinStep{s, -1, -1, 0});
+  reached_from[s] = search;
   for (std::size_t head = 0; head < steps.size(); ++head) {
     const JoinStep at = steps[head];
-    if (at.depth == kMaxJoinSteps) continue;
+    if (at.depth == max_steps) continue;
     for (int e = 0; e < 4; ++e) {
       const std::int64_t found = same_level_neighbour(tree, locator, sides, at.leaf, e);
       if (found < 0) continue;
       const auto j = static_cast<std::size_t>(found);
-      if (std::any_of(steps.begin(), steps.end(), [j](const JoinStep& step) { return step.leaf == j; })) continue;
+      if (reached_from[j] == search) continue;
+      reached_from[j] = search;
       if (!has_odd_split(sides, j)) {
         steps.push_back(JoinStep{j, static_cast<std::int64_t>(head), e, at.depth + 1});
         continue;
@@ -124,7 +128,7 @@ void join_to_nearest_odd_leaf(const Quadtree& tree, const LeafLocator& locator, 
 // boundary, where every leaf faces the finer row with one split edge, loses all its triangles
 // but one at most). Neighbours first (greedy in Morton order), then the leaves left over through
 // a few leaves of their level. On one thread: the same pairs for any thread count.
-void pair_odd_leaves(const Quadtree& tree, const LeafLocator& locator, LeafSides& sides) {
+void pair_odd_leaves(const Quadtree& tree, const LeafLocator& locator, LeafSides& sides, int max_join_steps) {
   for (std::size_t i = 0; i < tree.size(); ++i) {
     if (!has_odd_split(sides, i)) continue;
     for (int e = 0; e < 4; ++e) {
@@ -135,8 +139,12 @@ void pair_odd_leaves(const Quadtree& tree, const LeafLocator& locator, LeafSides
     }
   }
   std::vector<JoinStep> steps;
-  for (std::size_t i = 0; i < tree.size(); ++i)
-    if (has_odd_split(sides, i)) join_to_nearest_odd_leaf(tree, locator, sides, i, steps);
+  std::vector<std::uint32_t> reached_from;
+  for (std::size_t i = 0; i < tree.size(); ++i) {
+    if (!has_odd_split(sides, i)) continue;
+    if (reached_from.empty()) reached_from.assign(tree.size(), 0);
+    join_to_nearest_odd_leaf(tree, locator, sides, i, max_join_steps, steps, reached_from);
+  }
 }
 
 // The local nodes a leaf owns: those in its half-open square [x, x+s) x [y, y+s) (corner 0,
@@ -261,10 +269,10 @@ void node_lattice_point(std::uint64_t key, std::uint32_t& x, std::uint32_t& y) {
   y = compact_bits(key >> 1);
 }
 
-ConformingMesh conform(const Quadtree& tree, TransitionStyle style) {
+ConformingMesh conform(const Quadtree& tree, TransitionStyle style, int max_join_steps) {
   const LeafLocator locator(tree);
   LeafSides sides = leaf_sides(tree, locator);
-  if (style == TransitionStyle::QuadRich) pair_odd_leaves(tree, locator, sides);
+  if (style == TransitionStyle::QuadRich) pair_odd_leaves(tree, locator, sides, max_join_steps);
   const std::vector<std::uint8_t>& masks = sides.split;
   const PatternNodes patterns(style);
   const NodeNumbers numbers = number_nodes(tree, locator, sides, patterns);

@@ -20,8 +20,15 @@ struct ConformingMesh {
   std::vector<char> leaf_open;
 };
 
+// How far (in leaves of its level, breadth first) a quad-rich leaf with an odd number of split
+// edges looks for another to pair with; each pair is a triangle fewer. The mixed mode looks far:
+// Greece at -s 6 75.1 % quads with 4 steps, 76.7 % with 16. The all-quad mode splits every
+// triangle into quads anyway, and the splits along long paths only add elements: it keeps 4.
+constexpr int kMixedJoinSteps = 16;
+constexpr int kAllQuadJoinSteps = 4;
+
 // The conforming mesh of a balanced tree.
-ConformingMesh conform(const Quadtree& tree, TransitionStyle style);
+ConformingMesh conform(const Quadtree& tree, TransitionStyle style, int max_join_steps = kMixedJoinSteps);
 
 // Lattice coordinates of a node key.
 void node_lattice_point(std::uint64_t key, std::uint32_t& x, std::uint32_t& y);

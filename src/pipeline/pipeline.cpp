@@ -226,14 +226,15 @@ MeshResult generate_mesh(const Domain& domain, const Options& options) {
   check_invariant([&] { return std::is_sorted(tree.keys.begin(), tree.keys.end()) && is_balanced(tree); }, "balance",
                   "leaves sorted and 2:1 balanced");
   clock.begin("conform");
-  std::optional<ConformingMesh> conforming = conform(tree, options.transitions);
+  const int join_steps = options.all_quad ? kAllQuadJoinSteps : kMixedJoinSteps;
+  std::optional<ConformingMesh> conforming = conform(tree, options.transitions, join_steps);
   clock.lap("conform");
   check_invariant([&] { return check_mesh(conforming->mesh).valid(); }, "conform", "a valid conforming mesh");
   // Fits the boundary and smooths the band, on the band options given (then the test hook).
   // The conforming mesh goes once it is fitted (else it is the run's peak memory beside the
   // fitted one) and is made again for a second fit.
   auto fitted_mesh = [&](const BoundaryFitOptions& band) {
-    if (!conforming) conforming = conform(tree, options.transitions);
+    if (!conforming) conforming = conform(tree, options.transitions, join_steps);
     enter("fit boundary");
     FittedMesh fitted = fit_boundary(std::move(*conforming), tree, geometry, band);
     conforming.reset();

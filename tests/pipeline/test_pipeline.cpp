@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 #include <filesystem>
@@ -123,6 +124,36 @@ TEST(Pipeline, NoTwoNeighbouringLeavesOfOneLevelBothKeepATriangle) {
     const auto odd = static_cast<std::size_t>(std::count(reference_triangles.begin(), reference_triangles.end(), 3u));
     if (odd >= 40) EXPECT_LE(4 * with_triangle, odd) << with_triangle << " of " << odd << " odd leaves keep a triangle";
   }
+}
+
+// The mixed mode looks farther for an odd leaf's partner than the all-quad mode: on no input
+// do more leaves keep a triangle, and over the corpus at -s 6 at most 60 % as many do.
+TEST(Pipeline, LongerJoinPathsLeaveFewerOddLeavesWithATriangle) {
+  std::size_t near_total = 0, far_total = 0;
+  for (const std::string& f : all_inputs()) {
+    if (f.find("100k") != std::string::npos) continue;
+    SCOPED_TRACE(f);
+    Options options;
+    const Domain domain = Domain::from_file(f, options);
+    const Geometry& g = domain.geometry();
+    Quadtree t = make_root_grid(g);
+    refine(t, g, RefinementRules{0, 6});
+    balance(t, g);
+    auto leaves_with_a_triangle = [&](int steps) {
+      const Mesh mesh = conform(t, TransitionStyle::QuadRich, steps).mesh;
+      std::vector<char> has(t.size(), 0);
+      for (std::size_t c = 0; c < mesh.num_cells(); ++c)
+        if (mesh.cell_size(c) == 3) has[mesh.cell_leaf[c]] = 1;
+      return static_cast<std::size_t>(std::count(has.begin(), has.end(), 1));
+    };
+    const std::size_t near = leaves_with_a_triangle(kAllQuadJoinSteps), far = leaves_with_a_triangle(kMixedJoinSteps);
+    EXPECT_LE(far, near);
+    near_total += near;
+    far_total += far;
+  }
+  std::printf("leaves keeping a triangle: %zu with %d join steps, %zu with %d\n", near_total, kAllQuadJoinSteps,
+              far_total, kMixedJoinSteps);
+  EXPECT_LE(far_total * 5, near_total * 3);  // 336 of 688 when written
 }
 
 TEST(Pipeline, RejectsLevelsAboveTheMaximum) {

@@ -84,6 +84,17 @@ TEST(Pipeline, QuadRichTransitionsGiveMoreQuads) {
   }
 }
 
+// The input's quadtree refined to -s 6 and balanced, as the pipeline makes it.
+Quadtree balanced_tree_at_level_6(const std::string& file) {
+  Options options;
+  const Domain domain = Domain::from_file(file, options);
+  const Geometry& g = domain.geometry();
+  Quadtree t = make_root_grid(g);
+  refine(t, g, RefinementRules{0, 6});
+  balance(t, g);
+  return t;
+}
+
 // A leaf with an odd number of split edges needs one triangle; the quad-rich closure pairs such
 // leaves across the edges they share (splitting those too), so no two leaves of one level side
 // by side both keep a triangle, and no leaf keeps more than one.
@@ -91,12 +102,7 @@ TEST(Pipeline, NoTwoNeighbouringLeavesOfOneLevelBothKeepATriangle) {
   for (const std::string& f : all_inputs()) {
     if (f.find("100k") != std::string::npos) continue;
     SCOPED_TRACE(f);
-    Options options;
-    const Domain domain = Domain::from_file(f, options);
-    const Geometry& g = domain.geometry();
-    Quadtree t = make_root_grid(g);
-    refine(t, g, RefinementRules{0, 6});
-    balance(t, g);
+    const Quadtree t = balanced_tree_at_level_6(f);
     const Mesh mesh = conform(t, TransitionStyle::QuadRich).mesh;
     std::vector<std::uint32_t> triangles_of(t.size(), 0);
     for (std::size_t c = 0; c < mesh.num_cells(); ++c)
@@ -133,12 +139,7 @@ TEST(Pipeline, LongerJoinPathsLeaveFewerOddLeavesWithATriangle) {
   for (const std::string& f : all_inputs()) {
     if (f.find("100k") != std::string::npos) continue;
     SCOPED_TRACE(f);
-    Options options;
-    const Domain domain = Domain::from_file(f, options);
-    const Geometry& g = domain.geometry();
-    Quadtree t = make_root_grid(g);
-    refine(t, g, RefinementRules{0, 6});
-    balance(t, g);
+    const Quadtree t = balanced_tree_at_level_6(f);
     auto leaves_with_a_triangle = [&](int steps) {
       const Mesh mesh = conform(t, TransitionStyle::QuadRich, steps).mesh;
       std::vector<char> has(t.size(), 0);

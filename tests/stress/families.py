@@ -461,26 +461,9 @@ def font_files():
 _FONTS = {}
 
 
-def glyph(rng):
-    """A glyph outline of an installed Debian font (python3-fonttools), curves flattened."""
-    try:
-        from fontTools.ttLib import TTFont
-        from fontTools.pens.basePen import BasePen
-    except ImportError:
-        return random_star(rng)
-    files = font_files()
-    if not files:
-        return random_star(rng)
-    path = rng.choice(files)
-    if path not in _FONTS:
-        _FONTS[path] = TTFont(path, fontNumber=0, lazy=True)
-    font = _FONTS[path]
-    cmap = font.getBestCmap() or {}
-    codes = [c for c in cmap if 0x21 <= c < 0x250 or (0x4E00 <= c < 0x4E00 + 2000)]
-    if not codes:
-        return random_star(rng)
-    code = rng.choice(codes)
-    steps = rng.choice([2, 4, 8])
+def flattened_glyph(glyphset, name, steps):
+    """The loops of glyph `name` (fontTools glyph set), each curve flattened into `steps` chords."""
+    from fontTools.pens.basePen import BasePen
 
     class Flatten(BasePen):
         def __init__(self, glyphset):
@@ -516,13 +499,33 @@ def glyph(rng):
 
         _endPath = _closePath
 
-    glyphset = font.getGlyphSet()
-    name = cmap[code]
     pen = Flatten(glyphset)
     glyphset[name].draw(pen)
-    if not pen.loops:
+    return pen.loops
+
+
+def glyph(rng):
+    """A glyph outline of an installed Debian font (python3-fonttools), curves flattened."""
+    try:
+        from fontTools.ttLib import TTFont
+    except ImportError:
         return random_star(rng)
-    loops = pen.loops
+    files = font_files()
+    if not files:
+        return random_star(rng)
+    path = rng.choice(files)
+    if path not in _FONTS:
+        _FONTS[path] = TTFont(path, fontNumber=0, lazy=True)
+    font = _FONTS[path]
+    cmap = font.getBestCmap() or {}
+    codes = [c for c in cmap if 0x21 <= c < 0x250 or (0x4E00 <= c < 0x4E00 + 2000)]
+    if not codes:
+        return random_star(rng)
+    code = rng.choice(codes)
+    steps = rng.choice([2, 4, 8])
+    loops = flattened_glyph(font.getGlyphSet(), cmap[code], steps)
+    if not loops:
+        return random_star(rng)
     if rng.random() < 0.5:
         moved, note = similarity(loops, rng, scale_exp=(-3, 6))
     else:

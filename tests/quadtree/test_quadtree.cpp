@@ -112,25 +112,53 @@ Quadtree uneven_tree(std::uint32_t seed) {
   return t;
 }
 
+// Calls probe(hint, px, py) 20000 times over tree t: a random hint leaf and a point on or next
+// to the lattice lines of level 7 (every leaf's corners among them), or beyond the tree on any
+// side.
+template <class Probe>
+void probe_tree(const Quadtree& t, std::uint32_t seed, Probe probe) {
+  const std::int64_t side = Quadrant{}.side();
+  const std::int64_t step = side >> 7;
+  std::uint32_t state = seed;
+  for (int trial = 0; trial < 20000; ++trial) {
+    state = state * 1664525u + 1013904223u;
+    const std::size_t hint = t.size() ? state % t.size() : 0;
+    state = state * 1664525u + 1013904223u;
+    const std::int64_t px = static_cast<std::int64_t>(state % 131) * step - step + static_cast<std::int64_t>(state >> 28) % 3 - 1;
+    state = state * 1664525u + 1013904223u;
+    const std::int64_t py = static_cast<std::int64_t>(state % 131) * step - step + static_cast<std::int64_t>(state >> 28) % 3 - 1;
+    probe(hint, px, py);
+  }
+}
+
 TEST(Quadtree, FindLeafNearAgreesWithFindLeafFromAnyHint) {
   for (std::uint32_t seed = 1; seed <= 5; ++seed) {
     const Quadtree t = uneven_tree(seed);
     ASSERT_GT(t.size(), 50u);
     ASSERT_TRUE(std::is_sorted(t.keys.begin(), t.keys.end()));
-    const std::int64_t side = Quadrant{}.side();
-    std::uint32_t state = seed;
-    for (int trial = 0; trial < 20000; ++trial) {
-      state = state * 1664525u + 1013904223u;
-      const std::size_t hint = state % t.size();
-      state = state * 1664525u + 1013904223u;
-      // Points on and next to the lattice lines of level 7 (every leaf's corners among them),
-      // and beyond the tree on every side.
-      const std::int64_t step = side >> 7;
-      const std::int64_t px = static_cast<std::int64_t>(state % 131) * step - step + static_cast<std::int64_t>(state >> 28) % 3 - 1;
-      state = state * 1664525u + 1013904223u;
-      const std::int64_t py = static_cast<std::int64_t>(state % 131) * step - step + static_cast<std::int64_t>(state >> 28) % 3 - 1;
+    probe_tree(t, seed, [&](std::size_t hint, std::int64_t px, std::int64_t py) {
       ASSERT_EQ(t.find_leaf_near(hint, px, py), t.find_leaf(px, py)) << "seed " << seed << " hint " << hint << " at " << px << ", " << py;
-    }
+    });
+  }
+}
+
+// The bucket index finds the same leaf as the binary search, or the same absence (a removed
+// quadrant, beyond the tree), from any hint; on a tree of one leaf too.
+TEST(Quadtree, LeafLocatorAgreesWithFindLeaf) {
+  std::vector<Quadtree> trees;
+  for (std::uint32_t seed = 1; seed <= 5; ++seed) trees.push_back(uneven_tree(seed));
+  trees.emplace_back();
+  trees.back().push(Quadrant{0, 0, 0, Location::Inside}, nullptr, nullptr);
+  for (std::size_t k = 0; k < trees.size(); ++k) {
+    const Quadtree& t = trees[k];
+    const LeafLocator locator(t);
+    std::size_t found = 0;
+    probe_tree(t, static_cast<std::uint32_t>(k + 11), [&](std::size_t hint, std::int64_t px, std::int64_t py) {
+      const std::int64_t leaf = t.find_leaf(px, py);
+      found += leaf >= 0;
+      ASSERT_EQ(locator.find_leaf(hint, px, py), leaf) << "tree " << k << " hint " << hint << " at " << px << ", " << py;
+    });
+    EXPECT_GT(found, 10000u) << "tree " << k;  // most probes lie in a leaf
   }
 }
 

@@ -237,54 +237,75 @@ std::vector<std::uint32_t> cells_touching(const Mesh& mesh, const std::vector<ch
 
 MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
   const Boundary& b = g.boundary();
+  const bool regions_fit = regions_match(mesh, b);
+  const bool several = b.regions.size() > 1;
+  const double diag = std::hypot(b.xmax - b.xmin, b.ymax - b.ymin);
+  const double tolerance = std::max(1e-10 * diag, 16 * std::numeric_limits<double>::epsilon() * b.largest_coordinate());
+  const double node_tolerance = length_tolerance(b);
+  std::vector<char> misfit(b.regions.size(), 0);
+  std::size_t nodes_off_boundary = 0, cells_outside = 0;
+  // The boundary's nodes and cells against the input, on the thread that found the boundary's
+  // edges, beside the checks of the cells and of the node positions: the only part that asks
+  // the geometry, whose queries are not concurrent (the pie at -a 10: a check of 43 -> 37 ms
+  // at two threads).
+  auto fit_to_input = [&](const std::vector<std::array<std::uint32_t, 2>>& edges) {
+    if (!regions_fit) return;
+    // Nodes on the boundary or on an interface: on the edges around the regions.
+    std::vector<std::uint32_t> near;
+    std::vector<char> on_boundary(mesh.num_nodes(), 0);
+    for (const auto& [a, c] : edges) on_boundary[a] = on_boundary[c] = 1;
+    if (several) {
+      const RegionSplitMesh split = split_by_region(mesh);
+      const std::vector<std::array<std::uint32_t, 2>> outlines = mesh_edges(split.mesh).boundary;
+      misfit = misfit_outlines(split, outlines, b);
+      std::vector<char> on_outline(split.node.size(), 0);  // per node copy
+      for (const auto& [a, c] : outlines) on_outline[a] = on_outline[c] = 1;
+      // Each copy on a region's outline lies on a loop beside that region: an outline that ran
+      // along another region's loop would put the region's cells where they do not belong.
+      for (std::uint32_t k = 0; k < split.node.size(); ++k) {
+        if (!on_outline[k]) continue;
+        const std::uint32_t n = split.node[k];
+        on_boundary[n] = 1;
+        const Point2 p{mesh.xy[2 * n], mesh.xy[2 * n + 1]};
+        if (!near_polyline(g, p, tolerance, near, static_cast<std::int32_t>(split.region[k]))) misfit[split.region[k]] = 1;
+      }
+    }
+    // Those nodes within a few rounding errors of the polyline (they are constructed on it), and
+    // not outside the domain by more than the length tolerance (meshcheck.py's inside criterion:
+    // at a large offset that is one ulp, below the few rounding errors allowed inside).
+    for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n) {
+      if (!on_boundary[n]) continue;
+      const Point2 p{mesh.xy[2 * n], mesh.xy[2 * n + 1]};
+      const bool off = !near_polyline(g, p, tolerance, near) ||
+                       (node_tolerance < tolerance && !g.on_boundary(p) && g.region_at(p) == kNoRegion &&
+                        !near_polyline(g, p, node_tolerance, near));
+      if (off) ++nodes_off_boundary;
+    }
+    // Only cells at the boundary or an interface can lie outside their region: with the
+    // outlines closed, on the polyline and one loop per input loop, and the areas right, a cell
+    // away from them that lay outside would bring edges of its own around the region, and one
+    // covering a hole would close that hole's loop into interior edges.
+    // A cell thinner than a few length tolerances (a gap a couple of ulps wide between a vertex
+    // and a wall) is left to those checks: its centroid, rounded, may fall on or across the
+    // wall, and no point of doubles need lie inside it.
+    for (const std::uint32_t c : cells_touching(mesh, on_boundary)) {
+      const double area = polygon_signed_area(mesh.xy.data(), mesh.cell_begin(c), mesh.cell_size(c));
+      if (cell_thickness(mesh, c, area) <= kUnjudgedThickness * node_tolerance) continue;
+      const Point2 centroid = cell_centroid(mesh, c);
+      if (g.on_boundary(centroid) || g.region_at(centroid) != static_cast<std::int32_t>(mesh.cell_region[c])) ++cells_outside;
+    }
+  };
   MeshFindings findings;
-  MeshCheckReport r = check_mesh(mesh, length_tolerance(b), findings);
-  const std::vector<std::array<std::uint32_t, 2>>& edges = findings.boundary;
+  MeshCheckReport r = check_mesh(mesh, node_tolerance, findings, fit_to_input);
   r.input_loops = domain_outlines(b);
-  boundary_loops(edges, r);
-  if (!regions_match(mesh, b)) {
+  boundary_loops(findings.boundary, r);
+  if (!regions_fit) {
     // Regions that are not the domain's cannot be checked one by one: the mesh is refused.
     r.misfit_regions = std::max<std::size_t>(b.regions.size(), 1);
     return r;
   }
-
-  // Nodes on the boundary or on an interface: on the edges around the regions.
-  const bool several = b.regions.size() > 1;
-  const double diag = std::hypot(b.xmax - b.xmin, b.ymax - b.ymin);
-  const double tolerance = std::max(1e-10 * diag, 16 * std::numeric_limits<double>::epsilon() * b.largest_coordinate());
-  std::vector<std::uint32_t> near;
-  std::vector<char> misfit(b.regions.size(), 0);
-  std::vector<char> on_boundary(mesh.num_nodes(), 0);
-  for (const auto& [a, c] : edges) on_boundary[a] = on_boundary[c] = 1;
-  if (several) {
-    const RegionSplitMesh split = split_by_region(mesh);
-    const std::vector<std::array<std::uint32_t, 2>> outlines = mesh_edges(split.mesh).boundary;
-    misfit = misfit_outlines(split, outlines, b);
-    std::vector<char> on_outline(split.node.size(), 0);  // per node copy
-    for (const auto& [a, c] : outlines) on_outline[a] = on_outline[c] = 1;
-    // Each copy on a region's outline lies on a loop beside that region: an outline that ran
-    // along another region's loop would put the region's cells where they do not belong.
-    for (std::uint32_t k = 0; k < split.node.size(); ++k) {
-      if (!on_outline[k]) continue;
-      const std::uint32_t n = split.node[k];
-      on_boundary[n] = 1;
-      const Point2 p{mesh.xy[2 * n], mesh.xy[2 * n + 1]};
-      if (!near_polyline(g, p, tolerance, near, static_cast<std::int32_t>(split.region[k]))) misfit[split.region[k]] = 1;
-    }
-  }
-
-  // Those nodes within a few rounding errors of the polyline (they are constructed on it), and
-  // not outside the domain by more than the length tolerance (meshcheck.py's inside criterion:
-  // at a large offset that is one ulp, below the few rounding errors allowed inside).
-  const double outside_tolerance = length_tolerance(b);
-  for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n) {
-    if (!on_boundary[n]) continue;
-    const Point2 p{mesh.xy[2 * n], mesh.xy[2 * n + 1]};
-    const bool off = !near_polyline(g, p, tolerance, near) ||
-                     (outside_tolerance < tolerance && !g.on_boundary(p) && g.region_at(p) == kNoRegion &&
-                      !near_polyline(g, p, outside_tolerance, near));
-    if (off) ++r.nodes_off_boundary;
-  }
+  r.nodes_off_boundary = nodes_off_boundary;
+  r.cells_outside = cells_outside;
 
   // Every feature vertex (each position once) must be a node, exactly: a search of the sorted
   // node positions.
@@ -296,22 +317,7 @@ MeshCheckReport check_fitted_mesh(const Mesh& mesh, const Geometry& g) {
   for (const auto& f : features)
     r.missing_features += !std::binary_search(findings.positions.begin(), findings.positions.end(), f);
 
-  const double node_tolerance = length_tolerance(b);
   const std::vector<double>& region_area = findings.region_area;  // regions_match: the domain's regions
-  // Only cells at the boundary or an interface can lie outside their region: with the
-  // outlines closed, on the polyline and one loop per input loop, and the areas right, a cell
-  // away from them that lay outside would bring edges of its own around the region, and one
-  // covering a hole would close that hole's loop into interior edges.
-  // A cell thinner than a few length tolerances (a gap a couple of ulps wide between a vertex
-  // and a wall) is left to those checks: its centroid, rounded, may fall on or across the
-  // wall, and no point of doubles need lie inside it.
-  for (const std::uint32_t c : cells_touching(mesh, on_boundary)) {
-    const std::size_t k = mesh.cell_size(c);
-    const double area = polygon_signed_area(mesh.xy.data(), mesh.cell_begin(c), k);
-    if (cell_thickness(mesh, c, area) <= kUnjudgedThickness * node_tolerance) continue;
-    const Point2 centroid = cell_centroid(mesh, c);
-    if (g.on_boundary(centroid) || g.region_at(centroid) != static_cast<std::int32_t>(mesh.cell_region[c])) ++r.cells_outside;
-  }
   double area = 0;
   for (const double a : region_area) area += a;
   r.area_error = std::abs(area - b.area) / b.area;

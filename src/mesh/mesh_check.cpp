@@ -461,7 +461,8 @@ MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance) {
   return check_mesh(mesh, length_tolerance, findings);
 }
 
-MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, MeshFindings& findings) {
+MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, MeshFindings& findings,
+                           const BoundaryEdgesVisit& after_edges) {
   MeshCheckReport r;
   // Three independent parts of about equal cost on a million-element mesh: with two threads,
   // the edges (one serial counting sort) run beside the cells and the node positions (a loop
@@ -476,6 +477,7 @@ MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, MeshFindin
       findings.boundary = std::move(edges.boundary);
       r.boundary_edges = findings.boundary.size();
       r.hanging_nodes = count_hanging_nodes(mesh, findings.boundary, length_tolerance);
+      if (after_edges) after_edges(findings.boundary);
     }
 #pragma omp section
     check_cells(mesh, r, findings.region_area);

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -37,6 +38,10 @@ struct MeshFindings {
   std::vector<std::pair<double, double>> positions;     // the nodes' (finite) positions, sorted
   std::vector<double> region_area;  // per region of the mesh (region_label), its cells' signed area
 };
-MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, MeshFindings& findings);
+// With `after_edges`, called with findings.boundary as soon as the edges are known, on the
+// thread that found them, while the check's other parts run on the others.
+using BoundaryEdgesVisit = std::function<void(const std::vector<std::array<std::uint32_t, 2>>&)>;
+MeshCheckReport check_mesh(const Mesh& mesh, double length_tolerance, MeshFindings& findings,
+                           const BoundaryEdgesVisit& after_edges = {});
 
 }  // namespace mixquad

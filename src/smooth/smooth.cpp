@@ -60,7 +60,18 @@ struct SmoothingState {
   // corner no move opens (pinned_corner).
   std::vector<double> start_sine;
   std::vector<char> pinned_corner;
+  // How much the sliding moves kept so far changed the mesh's area, and how much they may:
+  // a sliding node rounds off its wall by up to half an ulp, and moves that round outwards
+  // widen thin cells, which the quality prefers, so in a channel a few ulps wide (a 5.6e5:1
+  // rectangle at 1e6) the kept moves grew the area by 0.14 %, past the checkers' 0.1 %.
+  double area_drift = 0;
+  double area_budget = 0;
 };
+
+// The sliding moves together may change the area of the mesh smoothed by this fraction of it:
+// far below the checkers' tolerance, and far above what rounding does where cells are not
+// thin (a random walk of half-ulp offsets), whose moves it leaves as they were.
+constexpr double kAreaDriftFraction = 1e-4;
 
 // The smallest corner sine of cell c's k corners, the pinned ones (below) aside: inlined with a
 // constant k for triangles and quads, smoothing's hot loop runs without a modulo per corner.
@@ -174,6 +185,26 @@ Point2 onto_piece(const Boundary& b, std::uint32_t ia, std::uint32_t ib, const P
   return point_along(a, e, std::clamp(parameter_along(a, e, p), 1e-3, 1.0 - 1e-3));
 }
 
+// The signed area of node n's cells.
+double area_around(const Mesh& m, const NodeCells& nc, std::uint32_t n) {
+  double area = 0;
+  for (std::uint32_t i = nc.offset[n]; i < nc.offset[n + 1]; ++i)
+    area += polygon_signed_area(m.xy.data(), m.cell_begin(nc.cell[i]), m.cell_size(nc.cell[i]));
+  return area;
+}
+
+// How much the move of node n from `old` to where it stands changed the area of its cells.
+double area_change_of_move(Mesh& m, const NodeCells& nc, std::uint32_t n, const Point2& old) {
+  const double now = area_around(m, nc, n);
+  const double x = m.xy[2 * n], y = m.xy[2 * n + 1];
+  m.xy[2 * n] = old.x;
+  m.xy[2 * n + 1] = old.y;
+  const double before = area_around(m, nc, n);
+  m.xy[2 * n] = x;
+  m.xy[2 * n + 1] = y;
+  return now - before;
+}
+
 // Tries node n at p (onto its piece if it slides): kept, with its cells' new qualities, when it
 // improves them (see improves) and, sliding, may go there; otherwise n goes back to `old`.
 // may_slide_to (a query of the walls near p) is asked of improving moves only: most trials
@@ -184,10 +215,14 @@ bool try_position(Mesh& mesh, SmoothingState& st, const Boundary& boundary, cons
   if (sliding) p = onto_piece(boundary, motion.a, motion.b, p);
   mesh.xy[2 * n] = p.x;
   mesh.xy[2 * n + 1] = p.y;
-  if (improves(mesh, st, n, before) && (!sliding || !may_slide_to || may_slide_to(p, motion))) {
-    for (std::uint32_t i = st.nc.offset[n]; i < st.nc.offset[n + 1]; ++i)
-      st.quality[st.nc.cell[i]] = st.trial[i - st.nc.offset[n]];
-    return true;
+  if (improves(mesh, st, n, before)) {
+    const double area_change = sliding ? area_change_of_move(mesh, st.nc, n, old) : 0.0;
+    if (!sliding || (std::abs(st.area_drift + area_change) <= st.area_budget && (!may_slide_to || may_slide_to(p, motion)))) {
+      for (std::uint32_t i = st.nc.offset[n]; i < st.nc.offset[n + 1]; ++i)
+        st.quality[st.nc.cell[i]] = st.trial[i - st.nc.offset[n]];
+      st.area_drift += area_change;
+      return true;
+    }
   }
   mesh.xy[2 * n] = old.x;
   mesh.xy[2 * n + 1] = old.y;
@@ -341,6 +376,9 @@ SmoothStats smooth_active_nodes(Mesh& mesh, const Boundary& boundary, const std:
   }
   for (std::uint32_t n = 0; n < mesh.num_nodes(); ++n)
     if (active[n]) st.start_edge_squared[n] = shortest_edge_squared_at(mesh, st.nc, n);
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c)
+    st.area_budget += polygon_signed_area(mesh.xy.data(), mesh.cell_begin(c), mesh.cell_size(c));
+  st.area_budget = kAreaDriftFraction * std::abs(st.area_budget);
   const NodeCells& nc = st.nc;
   SmoothStats stats;
   // A node is reconsidered only when something around it moved in the previous sweep.

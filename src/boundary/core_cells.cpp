@@ -93,11 +93,12 @@ enum NeighbourKind : std::uint8_t { kNextToInside = 1, kNextToOutside = 2, kNext
 // parallel, each thread's range starting from a binary search).
 std::vector<std::uint8_t> neighbour_kinds(const ConformingMesh& cm, const Quadtree& tree) {
   const Mesh& m = cm.mesh;
+  auto holds_segments = [&](std::int64_t leaf) { return tree.seg_offset[leaf + 1] > tree.seg_offset[leaf]; };
+  // The nodes to look at are marked first (any nonzero kind), then given their kinds.
   std::vector<std::uint8_t> kinds(m.num_nodes(), 0);
   for (std::size_t c = 0; c < m.num_cells(); ++c) {
     const std::uint32_t leaf = m.cell_leaf[c];
-    const bool crossed = tree.leaves[leaf].location == Location::Crossing || tree.seg_offset[leaf + 1] > tree.seg_offset[leaf];
-    if (!crossed && !cm.leaf_open[leaf]) continue;
+    if (tree.leaves[leaf].location != Location::Crossing && !holds_segments(leaf) && !cm.leaf_open[leaf]) continue;
     const std::uint32_t* n = m.cell_begin(c);
     for (std::size_t k = 0; k < m.cell_size(c); ++k) kinds[n[k]] = kNextToInside;
   }
@@ -125,7 +126,7 @@ std::vector<std::uint8_t> neighbour_kinds(const ConformingMesh& cm, const Quadtr
         kind |= tree.leaves[leaf].location == Location::Crossing ? kNextToCrossing : kNextToInside;
         // A leaf the boundary only touches counts as crossing: an interface along lattice
         // lines has inside leaves on both sides, and its nodes are on it.
-        if (tree.seg_offset[leaf + 1] > tree.seg_offset[leaf]) kind |= kNextToCrossing;
+        if (holds_segments(leaf)) kind |= kNextToCrossing;
       }
       kinds[n] = kind;
     }

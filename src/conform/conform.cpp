@@ -208,8 +208,9 @@ constexpr std::uint32_t kNoNumber = 0xFFFFFFFFu;
 // The number of the node at lattice point (x, y), seen from leaf i; kNoNumber when no leaf
 // owns it and it is no orphan, or its owner does not use it (an unbalanced tree). It runs in
 // parallel loops, which must not throw: the caller does.
-std::uint32_t node_number(const Quadtree& tree, const LeafLocator& locator, const std::vector<std::uint8_t>& masks, const PatternNodes& patterns,
-                          const NodeNumbers& numbers, std::size_t i, std::uint32_t x, std::uint32_t y) {
+std::uint32_t node_number(const Quadtree& tree, const LeafLocator& locator, const std::vector<std::uint8_t>& masks,
+                          const PatternNodes& patterns, const NodeNumbers& numbers, std::size_t i, std::uint32_t x,
+                          std::uint32_t y) {
   const std::int64_t j = locator.find_leaf(i, x, y);
   if (j < 0) {
     const std::uint64_t key = morton_key(x, y);
@@ -222,7 +223,8 @@ std::uint32_t node_number(const Quadtree& tree, const LeafLocator& locator, cons
   return numbers.node_base[j] + patterns.owned_rank[masks[j]][local];
 }
 
-NodeNumbers number_nodes(const Quadtree& tree, const LeafLocator& locator, const LeafSides& sides, const PatternNodes& patterns) {
+NodeNumbers number_nodes(const Quadtree& tree, const LeafLocator& locator, const LeafSides& sides,
+                         const PatternNodes& patterns) {
   const std::vector<std::uint8_t>& masks = sides.split;
   const auto n = static_cast<std::int64_t>(tree.size());
   NodeNumbers numbers;

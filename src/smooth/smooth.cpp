@@ -137,7 +137,9 @@ double shortest_edge_squared_at(const Mesh& m, const NodeCells& nc, std::uint32_
 double shortest_edge_at(const Mesh& m, const NodeCells& nc, std::uint32_t n) {
   double shortest = INFINITY;
   const Point2 o{m.xy[2 * n], m.xy[2 * n + 1]};
-  for_each_neighbour(m, nc, n, [&](std::uint32_t w) { shortest = std::min(shortest, distance(o, Point2{m.xy[2 * w], m.xy[2 * w + 1]})); });
+  for_each_neighbour(m, nc, n, [&](std::uint32_t w) {
+    shortest = std::min(shortest, distance(o, Point2{m.xy[2 * w], m.xy[2 * w + 1]}));
+  });
   return shortest;
 }
 
@@ -206,7 +208,8 @@ double area_change_of_move(Mesh& m, const NodeCells& nc, std::uint32_t n, const 
 }
 
 // Tries node n at p (onto its piece if it slides): kept, with its cells' new qualities, when it
-// improves them (see improves) and, sliding, may go there; otherwise n goes back to `old`.
+// improves them (see improves) and, sliding, may go there and keeps the sliding moves within
+// their area budget; otherwise n goes back to `old`.
 // may_slide_to (a query of the walls near p) is asked of improving moves only: most trials
 // are not, and it cost more than the qualities (60 % of a 2000-vertex star's run at -s 2).
 bool try_position(Mesh& mesh, SmoothingState& st, const Boundary& boundary, const NodeMotion& motion,
@@ -217,7 +220,8 @@ bool try_position(Mesh& mesh, SmoothingState& st, const Boundary& boundary, cons
   mesh.xy[2 * n + 1] = p.y;
   if (improves(mesh, st, n, before)) {
     const double area_change = sliding ? area_change_of_move(mesh, st.nc, n, old) : 0.0;
-    if (!sliding || (std::abs(st.area_drift + area_change) <= st.area_budget && (!may_slide_to || may_slide_to(p, motion)))) {
+    const bool within_area_budget = std::abs(st.area_drift + area_change) <= st.area_budget;
+    if (!sliding || (within_area_budget && (!may_slide_to || may_slide_to(p, motion)))) {
       for (std::uint32_t i = st.nc.offset[n]; i < st.nc.offset[n + 1]; ++i)
         st.quality[st.nc.cell[i]] = st.trial[i - st.nc.offset[n]];
       st.area_drift += area_change;
